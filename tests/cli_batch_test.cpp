@@ -20,36 +20,19 @@
 #include <thread>
 #include <vector>
 
+#include "test_util.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-struct ShellRun {
-  int code = -1;
-  std::string out;  // stdout and stderr together
-};
-
-ShellRun run_shell(const std::string& cmd) {
-  ShellRun r;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using alphadecomp::testing::run_shell;
+using alphadecomp::testing::ShellRun;
+using alphadecomp::testing::slurp;
+using alphadecomp::testing::TempDir;
 
 ShellRun run_cli(const std::string& args) { return run_shell(std::string(ALPHADECOMP_CLI) + " " + args); }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
@@ -64,21 +47,6 @@ std::size_t count(const std::string& text, const std::string& what) {
   for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
   return n;
 }
-
-class TempDir {
- public:
-  TempDir() {
-    path_ = fs::temp_directory_path() / ("alphadecomp-batch-" + std::to_string(::getpid()) + "-" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  [[nodiscard]] const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 // A comb with `teeth` teeth of depths that vary with `seed`: 4 vertices a
 // tooth, so a larger comb takes longer to decompose.

@@ -27,33 +27,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::alphadecomp::testing::test_data;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// A fresh directory under the build's temp dir, removed at the end.
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = fs::temp_directory_path() / ("alphadecomp_io_test_" + std::to_string(::getpid()) + "_" +
-                                         std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using alphadecomp::testing::slurp;
+using alphadecomp::testing::TempDir;
 
 // Doubles that a naive "%g" or "%.15g" would not bring back exactly.
 PolygonSet awkward_set() {
@@ -166,7 +141,7 @@ TEST(IoWriters, AtomicWriteReplacesAndLeavesNoTemporaryFile) {
   const fs::path p = dir.path() / "file.txt";
   write_file_atomic(p.string(), "first");
   write_file_atomic(p.string(), "second, longer");
-  EXPECT_EQ(read_text(p), "second, longer");
+  EXPECT_EQ(slurp(p), "second, longer");
   std::size_t entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
   EXPECT_EQ(entries, 1u);
@@ -468,11 +443,11 @@ void expect_clean(Reader reader, const std::string& text) {
 
 std::vector<std::pair<Reader, std::string>> good_inputs() {
   std::vector<std::pair<Reader, std::string>> inputs;
-  for (const char* f : {"two_chains.poly", "crlf.poly"}) inputs.emplace_back(read_poly, read_text(test_data() / f));
-  for (const char* f : {"square.wkt", "multi.wkt"}) inputs.emplace_back(read_wkt, read_text(test_data() / f));
+  for (const char* f : {"two_chains.poly", "crlf.poly"}) inputs.emplace_back(read_poly, slurp(test_data() / f));
+  for (const char* f : {"square.wkt", "multi.wkt"}) inputs.emplace_back(read_wkt, slurp(test_data() / f));
   for (const char* f : {"square_hole.geojson", "features.geojson"})
-    inputs.emplace_back(read_geojson, read_text(test_data() / f));
-  inputs.emplace_back(read_shape_json, read_text(test_data() / "shape.json"));
+    inputs.emplace_back(read_geojson, slurp(test_data() / f));
+  inputs.emplace_back(read_shape_json, slurp(test_data() / "shape.json"));
   return inputs;
 }
 
