@@ -246,6 +246,7 @@ py::dict stats_to(const Decomposition& d) {
   out["unresolved"] = s.unresolved;
   out["repaired"] = s.repaired;
   out["steiner"] = s.steiner;
+  out["backups"] = s.backups;
   out["objective"] = s.objective;
   return out;
 }
@@ -275,7 +276,8 @@ std::vector<Feature> intolerable(const FeatureSet& fs, double tau) {
 
 PyDecomposition run_decompose(const py::object& outer, const py::object& holes, const py::object& alpha, double tau,
                               const std::string& method, const py::object& steps, const std::string& solver,
-                              const std::string& engine, const py::object& alphas, int max_cuts) {
+                              const std::string& engine, const py::object& alphas, int max_cuts,
+                              const std::string& acd_measure) {
   PyDecomposition d;
   require_tau(tau);
   d.options.method = method_from(method);
@@ -284,6 +286,7 @@ PyDecomposition run_decompose(const py::object& outer, const py::object& holes, 
   d.options.decompose.solver = solver_from(solver);
   d.options.decompose.max_cuts = max_cuts;
   d.options.acd.tau = tau;
+  d.options.acd.measure = acd_measure_from_name(acd_measure);
   d.shape = shape_from(outer, holes);
   py::gil_scoped_release unlocked;
   d.result = decompose(d.shape, d.options);
@@ -506,13 +509,15 @@ void bind_functions(py::module_& m) {
   m.def("decompose", &run_decompose, py::arg("outer"), py::arg("holes") = no_holes,
         py::arg("alpha") = py::make_tuple(0.05, 1.0), py::arg("tau") = 0.05, py::arg("method") = "alpha",
         py::arg("steps") = py::none(), py::arg("solver") = "dp", py::arg("engine") = "medial",
-        py::arg("alphas") = py::none(), py::arg("max_cuts") = -1,
+        py::arg("alphas") = py::none(), py::arg("max_cuts") = -1, py::arg("acd_measure") = "sl",
         "The alpha-decomposition (method='alpha') or the ACD baseline (method='acd') of a polygon.\n\n"
         "outer: N x 2 array (or a Shape from normalize()); holes: list of N x 2 arrays.\n"
         "alpha: (min, max) sampled geometrically in `steps` samples (None: 8, 0: continuous), or one number;\n"
         "alphas: explicit samples, overriding alpha. tau: concavity tolerance, a fraction of D.\n"
         "solver: 'dp' (Eqs. 4-5) or 'exact' (GLPK). engine: 'medial' or 'convolution'.\n"
-        "max_cuts: knapsack capacity, -1 = automatic.");
+        "max_cuts: knapsack capacity, -1 = automatic.\n"
+        "acd_measure: for method='acd', 'sl' (straight line to the bridge), 'sp' (shortest path inside\n"
+        "the pocket) or 'hybrid'.");
 
   m.def("features", &run_features, py::arg("outer"), py::arg("holes") = no_holes,
         py::arg("alpha") = py::make_tuple(0.05, 1.0), py::arg("steps") = py::none(), py::arg("tau") = 0.05,

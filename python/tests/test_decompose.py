@@ -150,6 +150,24 @@ def test_acd_method(comb):
     assert json.loads(r.json())["params"]["method"] == "acd"
 
 
+@pytest.mark.parametrize("measure", ["sl", "sp", "hybrid"])
+def test_acd_measure_reaches_the_report(comb, measure):
+    r = ad.decompose(*comb, method="acd", tau=0.02, acd_measure=measure)
+    assert r.check() == ""
+    assert json.loads(r.json())["params"]["acd_measure"] == measure
+
+
+def test_unknown_acd_measure_is_an_input_error(comb):
+    with pytest.raises(ad.InputError, match="geodesic"):
+        ad.decompose(*comb, method="acd", acd_measure="geodesic")
+
+
+def test_stats_name_every_fallback(comb):
+    r = ad.decompose(*comb)
+    keys = {"repaired", "steiner", "backups"}
+    assert keys <= set(r.stats) and keys <= set(json.loads(r.json())["stats"])
+
+
 def test_deterministic_and_thread_safe(comb):
     expected = ad.decompose(*comb).json(timing=False)
     out = [None] * 4

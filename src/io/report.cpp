@@ -139,6 +139,9 @@ json decomposition_object(const std::string& input, const Shape& shape, const Fe
               {"cut_sets", s.cut_sets},
               {"conflicts", s.conflicts},
               {"unresolved", s.unresolved},
+              {"repaired", s.repaired},
+              {"steiner", s.steiner},
+              {"backups", s.backups},
               {"objective", s.objective}}}};
   if (options.timing) {
     j["timing_ms"] = {{"sources", timing.sources},
