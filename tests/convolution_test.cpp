@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -11,6 +12,9 @@
 #include "alphadecomp/convolution.hpp"
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/geometry.hpp"
+#include "convolution/edge_tree.hpp"
+#include "convolution/elements.hpp"
+#include "convolution/ring.hpp"
 
 using namespace alphadecomp;
 
@@ -459,4 +463,181 @@ TEST(Convolution, MedialVertexAtClearanceRGivesOnlyTheParentBridge) {
   const auto above = checked_bridges(s, alpha_for_radius(s, 5.1));
   ASSERT_EQ(above.size(), 1u);
   EXPECT_EQ(above[0].pocket, (Pocket{0, d, h}));
+}
+
+namespace {
+
+// The pixel outline of a digital disc (pixel edges only): every convex
+// corner's arc is a quarter turn, the case the covers and arc bounds are for.
+Shape staircase_disc(int radius) {
+  Ring ring;
+  auto height = [&](int x) {
+    const double c = x + 0.5;
+    return std::floor(std::sqrt(radius * radius - c * c));
+  };
+  for (int x = -radius; x < radius; ++x) {
+    ring.push_back({static_cast<double>(x), -height(x)});
+    ring.push_back({static_cast<double>(x + 1), -height(x)});
+  }
+  for (int x = radius - 1; x >= -radius; --x) {
+    ring.push_back({static_cast<double>(x + 1), height(x)});
+    ring.push_back({static_cast<double>(x), height(x)});
+  }
+  return shape_of(ring);
+}
+
+// A staircase disc with a staircase bay cut into one side: concave stretches
+// where whole arcs lie in the stadium of an edge across the bay.
+Shape staircase_bay() {
+  Ring ring;
+  for (int k = 0; k < 30; ++k) {  // down a staircase, then up one
+    ring.push_back({static_cast<double>(k), static_cast<double>(-k)});
+    ring.push_back({static_cast<double>(k + 1), static_cast<double>(-k)});
+  }
+  for (int k = 30; k > 0; --k) {
+    ring.push_back({static_cast<double>(90 - k), static_cast<double>(-k)});
+    ring.push_back({static_cast<double>(90 - k), static_cast<double>(-k + 1)});
+  }
+  ring.push_back({90, 20});
+  ring.push_back({0, 20});
+  return shape_of(ring);
+}
+
+double ring_distance(const conv::LocalRing& ring, Point p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < ring.size(); ++j) best = std::min(best, ring.edge_distance(p, j));
+  return best;
+}
+
+bool same_bits(const std::vector<AlphaBridge>& x, const std::vector<AlphaBridge>& y) {
+  if (x.size() != y.size()) return false;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!(x[i].center == y[i].center) || !(x[i].a == y[i].a) || !(x[i].b == y[i].b)) return false;
+    if (!(x[i].source_a == y[i].source_a) || !(x[i].source_b == y[i].source_b) || !(x[i].pocket == y[i].pocket)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(ConvolutionGeometry, SegmentsDistanceMatchesSampling) {
+  std::mt19937 rng(31337);
+  std::uniform_real_distribution<double> coord(-10, 10);
+  int crossing = 0;
+  for (int t = 0; t < 2000; ++t) {
+    const Point a{coord(rng), coord(rng)};
+    const Point b = t % 10 == 0 ? a : Point{coord(rng), coord(rng)};  // some are points
+    const Point c{coord(rng), coord(rng)};
+    const Point d{coord(rng), coord(rng)};
+    const double got = std::sqrt(conv::segments_distance2(a, b, c, d));
+    constexpr int kSamples = 4000;
+    double sampled = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= kSamples; ++k) {
+      const double u = static_cast<double>(k) / kSamples;
+      const Point p{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)};
+      sampled = std::min(sampled, conv::segment_distance(p, c, d));
+    }
+    // The samples are at most half a step from the nearest point of ab.
+    EXPECT_LE(got, sampled + 1e-12) << t;
+    EXPECT_GE(got, sampled - 0.5 * distance(a, b) / kSamples - 1e-12) << t;
+    if (got == 0) ++crossing;
+  }
+  EXPECT_GT(crossing, 100);
+}
+
+// The engine drops a piece some edge covers and skips the exact clip by an
+// edge the chord screen clears; both must be conservative.
+TEST(ConvolutionGeometry, CoversAndChordScreensAreConservative) {
+  std::mt19937 rng(4711);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::uniform_real_distribution<double> coord(-3, 3);
+  int covers = 0;
+  int clears = 0;
+  for (int t = 0; t < 3000; ++t) {
+    const double r = 0.5 + 2 * unit(rng);
+    conv::Element e;
+    e.arc = t % 3 != 0;
+    e.origin = {coord(rng), coord(rng)};
+    const double phi = 2 * std::numbers::pi * unit(rng);
+    e.dir = {std::cos(phi), std::sin(phi)};
+    e.radius = r;
+    e.length = e.arc ? 1 - std::cos(0.95 * std::numbers::pi * unit(rng)) : 4 * unit(rng);
+    if (e.arc) e.origin = {0, 0};
+    // Whole elements, short pieces (slivers) and pieces in between.
+    const double span = t % 4 == 0 ? e.length : e.length * std::pow(10.0, -4 * unit(rng));
+    const double lo = (e.length - span) * unit(rng);
+    const double hi = lo + span;
+    conv::EdgeTree::Cover cover;
+    if (!conv::cover_piece(e, lo, hi, r, cover)) continue;
+    for (int k = 0; k < 20; ++k) {
+      const Point a{coord(rng) * r, coord(rng) * r};
+      const Point b{a.x + coord(rng), a.y + coord(rng)};
+      const bool by = cover.by(a, b);
+      const bool clear = cover.clears(a, b);
+      if (!by && !clear) continue;
+      covers += by ? 1 : 0;
+      clears += clear ? 1 : 0;
+      for (int m = 0; m <= 200; ++m) {
+        const Point p = e.at(lo + (hi - lo) * m / 200);
+        const double d = conv::segment_distance(p, a, b);
+        if (by) {
+          EXPECT_LT(d, r) << t << " " << k << " " << m;
+        }
+        if (clear) {
+          EXPECT_GE(d, r) << t << " " << k << " " << m;
+        }
+      }
+    }
+  }
+  EXPECT_GT(covers, 1000);
+  EXPECT_GT(clears, 1000);
+}
+
+// An arc bound b says the arc of its vertex is blocked for every r >= b.
+TEST(Convolution, ArcBoundsOnlyDropBlockedArcs) {
+  std::mt19937 rng(1234);
+  std::vector<Shape> shapes{staircase_disc(40), staircase_bay()};
+  for (int t = 0; t < 10; ++t) shapes.push_back(random_star(rng, 20 + 10 * t));
+  int finite = 0;
+  for (const Shape& s : shapes) {
+    const conv::LocalRing ring = conv::make_local_ring(s.polygon, 0, s.mec.center);
+    const conv::EdgeTree tree(ring);
+    const std::vector<double> bound = conv::arc_bounds(ring, tree, s.diameter);
+    ASSERT_EQ(bound.size(), static_cast<std::size_t>(ring.size()));
+    for (int i = 0; i < ring.size(); ++i) {
+      if (!std::isfinite(bound[static_cast<std::size_t>(i)])) continue;
+      ASSERT_TRUE(ring.convex[static_cast<std::size_t>(i)]);
+      ++finite;
+      for (const double scale : {1.0, 1.3, 3.0}) {
+        const double r = scale * bound[static_cast<std::size_t>(i)];
+        const conv::Element e = conv::arc_element(ring, i, r);
+        for (int m = 0; m <= 100; ++m) {
+          EXPECT_LT(ring_distance(ring, e.at(e.length * m / 100)), r) << "vertex " << i << " r " << r;
+        }
+      }
+    }
+  }
+  EXPECT_GT(finite, 100);
+}
+
+// The bounds are built when a shape comes back (the second call); the
+// bridges must not change with them.
+TEST(Convolution, SameBridgesWithAndWithoutArcBounds) {
+  std::mt19937 rng(99);
+  std::vector<Shape> shapes{staircase_disc(60), staircase_bay()};
+  for (int t = 0; t < 8; ++t) shapes.push_back(random_star(rng, 40 + 20 * t));
+  const Shape other = shape_of({{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+  int bridges = 0;
+  for (const Shape& s : shapes) {
+    for (const double alpha : {0.02, 0.05, 0.1, 0.2, 0.5, 1.0}) {
+      static_cast<void>(convolution_bridges(other, alpha));  // a fresh cache for s
+      const auto without = convolution_bridges(s, alpha);
+      const auto with = convolution_bridges(s, alpha);
+      EXPECT_TRUE(same_bits(without, with)) << "alpha " << alpha;
+      bridges += static_cast<int>(with.size());
+    }
+  }
+  EXPECT_GT(bridges, 500);
 }

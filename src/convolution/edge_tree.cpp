@@ -31,7 +31,10 @@ EdgeTree::EdgeTree(const LocalRing& ring) : ring_(ring) {
   segments_.resize(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     const int j = order_[static_cast<std::size_t>(k)];
-    segments_[static_cast<std::size_t>(k)] = {ring.v[j], ring.v[ring.next(j)]};
+    const Point a = ring.v[j];
+    const Point b = ring.v[ring.next(j)];
+    const Point d = b - a;
+    segments_[static_cast<std::size_t>(k)] = {a, b, d, dot(d, d), 1 / dot(d, d)};
   }
 }
 
@@ -78,13 +81,40 @@ bool EdgeTree::any_within(Point p, double radius) const {
     if (node.count > 0) {
       for (int k = node.first; k < node.first + node.count; ++k) {
         const Segment& e = segments_[static_cast<std::size_t>(k)];
-        if (segment_distance2(p, e.a, e.b) < r2) return true;
+        if (e.distance2(p) < r2) return true;
       }
       continue;
     }
     push_children(node, p, r2, stack, top);
   }
   return false;
+}
+
+int EdgeTree::blocker(Point p, double inner, const Cover& cover) const {
+  if (nodes_.empty() || cover.count == 0) return -1;
+  const double inner2 = inner > 0 ? inner * inner : -1.0;
+  const Point q = cover.pts[cover.count - 1];
+  Entry stack[128];
+  int top = 0;
+  stack[top++] = {0, 0.0};
+  while (top > 0) {
+    const Node& node = nodes_[static_cast<std::size_t>(stack[--top].node)];
+    if (box_distance2(node.box, p) >= inner2 && !may_cover(node.box, cover)) continue;
+    if (node.count > 0) {
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        const Segment& e = segments_[static_cast<std::size_t>(k)];
+        if (e.distance2(p) < inner2 || cover.by(e.a, e.b)) return order_[static_cast<std::size_t>(k)];
+      }
+      continue;
+    }
+    // Nearer child (to the point every cover must reach) on top.
+    const Node& l = nodes_[static_cast<std::size_t>(node.left)];
+    const Node& r = nodes_[static_cast<std::size_t>(node.right)];
+    const bool left_first = box_distance2(l.box, q) < box_distance2(r.box, q);
+    stack[top++] = {left_first ? node.right : node.left, 0.0};
+    stack[top++] = {left_first ? node.left : node.right, 0.0};
+  }
+  return -1;
 }
 
 bool EdgeTree::within(Point p, double radius, std::size_t cap, std::vector<int>& out) const {
@@ -101,7 +131,7 @@ bool EdgeTree::within(Point p, double radius, std::size_t cap, std::vector<int>&
     if (node.count > 0) {
       for (int k = node.first; k < node.first + node.count; ++k) {
         const Segment& e = segments_[static_cast<std::size_t>(k)];
-        if (segment_distance2(p, e.a, e.b) >= r2) continue;
+        if (e.distance2(p) >= r2) continue;
         out.push_back(order_[static_cast<std::size_t>(k)]);
         if (out.size() - start > cap) return false;
       }
@@ -114,10 +144,11 @@ bool EdgeTree::within(Point p, double radius, std::size_t cap, std::vector<int>&
 }
 
 EdgeTree::Near EdgeTree::near(Point p, double reject, double radius, std::size_t cap, const int* skip, int stamp,
-                              std::vector<int>& out) const {
+                              std::vector<int>& out, const Cover* cover, int* rejector) const {
   if (nodes_.empty()) return Near::Complete;
   const double reject2 = reject > 0 ? reject * reject : -1.0;
   double r2 = radius * radius;
+  const double collect2 = r2;
   bool capped = false;
   const std::size_t start = out.size();
   Entry stack[128];
@@ -130,14 +161,18 @@ EdgeTree::Near EdgeTree::near(Point p, double reject, double radius, std::size_t
     if (node.count > 0) {
       for (int k = node.first; k < node.first + node.count; ++k) {
         const Segment& e = segments_[static_cast<std::size_t>(k)];
-        const double d2 = segment_distance2(p, e.a, e.b);
-        if (d2 < reject2) return Near::Reject;
+        const double d2 = e.distance2(p);
         const int j = order_[static_cast<std::size_t>(k)];
-        if (capped || d2 >= r2 || skip[j] == stamp) continue;
+        if (d2 < reject2 || (!capped && cover != nullptr && d2 < collect2 && cover->by(e.a, e.b))) {
+          if (rejector != nullptr) *rejector = j;
+          return Near::Reject;
+        }
+        if (capped || d2 >= r2 || skip[j] == stamp || (cover != nullptr && cover->clears(e.a, e.b))) continue;
         out.push_back(j);
         if (out.size() - start > cap) {
           // Enough edges to clip by; the rest of the search only looks
-          // for a reason to reject.
+          // for a reason to reject (by distance alone: a cover would keep
+          // the whole radius in the search).
           capped = true;
           r2 = reject2 > 0 ? reject2 : 0;
         }

@@ -17,13 +17,44 @@ class EdgeTree {
   // `out` incomplete) as soon as more than `cap` edges qualify.
   bool within(Point p, double radius, std::size_t cap, std::vector<int>& out) const;
 
+  // A piece of an element lies inside the r-neighbourhood of a single edge
+  // when that edge is closer than sqrt(reach2) to every point of a convex
+  // polygon holding the piece (its two end points, and for an arc the
+  // meeting point of its end tangents; that one last). Far sharper than the
+  // Lipschitz test for arcs, whose reach is a large part of r.
+  struct Cover {
+    Point pts[3];
+    int count = 0;  // 0: no polygon, nothing covers
+    double reach2 = 0;
+    // The piece lies within sqrt(clear2) - r of the segment chord0-chord1
+    // (its chord): edges at least sqrt(clear2) from that segment cannot
+    // block it and are not collected. Off when clear2 < 0.
+    Point chord0, chord1;
+    double clear2 = -1;
+    [[nodiscard]] bool by(Point a, Point b) const {
+      if (count == 0) return false;
+      for (int k = count - 1; k >= 0; --k)
+        if (!(segment_distance2(pts[k], a, b) < reach2)) return false;
+      return true;
+    }
+    [[nodiscard]] bool clears(Point a, Point b) const {
+      return clear2 >= 0 && segments_distance2(chord0, chord1, a, b) >= clear2;
+    }
+  };
+  // An edge that covers the piece (closer than `inner` to p, or covering
+  // `cover`), or -1.
+  [[nodiscard]] int blocker(Point p, double inner, const Cover& cover) const;
+
   enum class Near { Reject, Complete, Capped };
   // Both queries in one traversal: Reject if some edge comes closer than
   // `reject` to p; otherwise the edges closer than `radius`, leaving out
   // those with skip[j] == stamp, in `out`: Complete with all of them, or
   // Capped with more than `cap` of them.
+  // With `cover`, an edge covering it (see Cover) and found before the cap
+  // rejects too, and edges that the cover's chord clears are not collected;
+  // `rejector` receives the edge that rejected.
   Near near(Point p, double reject, double radius, std::size_t cap, const int* skip, int stamp,
-            std::vector<int>& out) const;
+            std::vector<int>& out, const Cover* cover = nullptr, int* rejector = nullptr) const;
 
  private:
   struct Box {
@@ -45,6 +76,13 @@ class EdgeTree {
     const double dy = ey > 0 ? ey : 0.0;
     return dx * dx + dy * dy;
   }
+  // Whether an edge in the box can be closer than the cover's reach to all its points.
+  static bool may_cover(const Box& b, const Cover& c) {
+    if (c.count == 0) return false;
+    for (int k = c.count - 1; k >= 0; --k)
+      if (box_distance2(b, c.pts[k]) >= c.reach2) return false;
+    return true;
+  }
   struct Entry {
     int node;
     double d2;  // squared distance from the query point to the node's box
@@ -64,8 +102,23 @@ class EdgeTree {
   std::vector<Box> edge_box_;
   std::vector<double> key_;  // split keys of edge j: 2j along x, 2j + 1 along y
   std::vector<Node> nodes_;
+  // An edge with what its distance test needs, so no division is left.
   struct Segment {
     Point a, b;
+    Point d;        // b - a
+    double dd;      // |d|^2
+    double inv_dd;  // 1 / |d|^2
+    [[nodiscard]] double distance2(Point p) const {
+      const Point f = p - a;
+      const double t = dot(f, d);
+      if (t <= 0) return dot(f, f);
+      if (t >= dd) {
+        const Point g = p - b;
+        return dot(g, g);
+      }
+      const double c = cross(d, f);
+      return c * c * inv_dd;
+    }
   };
   std::vector<Segment> segments_;  // the edges in order_'s order
 };

@@ -9,6 +9,7 @@
 // alpha-bridge centre (Lemma 4.5, Definition 4.6).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "convolution/edge_tree.hpp"
 #include "convolution/elements.hpp"
@@ -32,7 +33,9 @@ LocalRing make_local_ring(const Polygon& polygon, int k, Point origin) {
     out.length[i] = len;
     out.dir[i] = (1.0 / len) * d;
     out.normal[i] = {out.dir[i].y, -out.dir[i].x};
+    out.mean_length += len;
   }
+  if (n > 0) out.mean_length /= n;
   for (int i = 0; i < n; ++i) {
     // The orientation test on the user coordinates, which are exact grid points.
     out.convex[i] = orient(ring[out.prev(i)], ring[i], ring[out.next(i)]) > 0 ? 1 : 0;
@@ -86,6 +89,19 @@ constexpr int kLocal = 2;
 constexpr std::size_t kExactCap = 8;
 // Pieces shorter than this fraction of r are clipped exactly however crowded.
 constexpr double kSmallestPiece = 1e-3;
+// A covering edge must reach the cover's points this much (relative to r)
+// inside r, so that a piece it drops is blocked everywhere by far more than
+// rounding and the exact clip would have dropped it too.
+constexpr double kCoverMargin = 1e-9;
+// Covers, the recent blockers and the chord screen pay off once r spans
+// several edges (on pixel staircases they cost more than they save below
+// four mean edge lengths).
+constexpr double kCoverFrom = 4;
+// The arc bounds are searched on this many half-octave steps below D/2.
+constexpr int kBoundSteps = 12;
+// Only pieces of arcs this close to their chord (relative to r) are
+// screened by the chord's distance to an edge before the exact clip.
+constexpr double kFilterSag = 0.05;
 
 struct Root {
   double s;
@@ -237,10 +253,12 @@ void ElementClipper::blocked_by_edge(int j, double lo, double hi) {
   if (open) out.push_back(run);
 }
 
-ElementClipper::ElementClipper(const LocalRing& ring, const EdgeTree& tree, double r)
+ElementClipper::ElementClipper(const LocalRing& ring, const EdgeTree& tree, double r, const double* arc_bound)
     : ring_(ring),
+      arc_bound_(arc_bound),
       tree_(tree),
       r_(r),
+      covers_(r > kCoverFrom * ring.mean_length),
       applied_(static_cast<std::size_t>(ring.size()), 0),
       circles_(static_cast<std::size_t>(ring.size())) {}
 ElementClipper::~ElementClipper() = default;
@@ -248,10 +266,12 @@ ElementClipper::~ElementClipper() = default;
 // The parts of [lo, hi] not closer than r to any edge in `near` (skipped
 // edges aside); the ends lo and hi keep the causes they came with.
 void ElementClipper::clip(double lo, double hi, Cause left, Cause right, const std::vector<int>& near,
-                   std::vector<FreeInterval>& free) {
+                          const EdgeTree::Cover& cover, std::vector<FreeInterval>& free) {
   blocked_.clear();
   for (const int j : near) {
     if (j == skip_[0] || j == skip_[1] || j == skip_[2]) continue;
+    // The exact clip costs several square roots and would find nothing.
+    if (cover.clears(ring_.v[j], ring_.v[ring_.next(j)])) continue;
     blocked_by_edge(j, lo, hi);
   }
   std::sort(blocked_.begin(), blocked_.end(), [](const Blocked& x, const Blocked& y) { return x.s0 < y.s0; });
@@ -280,6 +300,93 @@ void ElementClipper::emit(const FreeInterval& f) {
   out_.push_back(f);
 }
 
+bool cover_piece(const Element& e, double lo, double hi, double r, EdgeTree::Cover& cover) {
+  const double reach = r * (1 - kCoverMargin);
+  cover.reach2 = reach * reach;
+  cover.pts[0] = e.at(lo);
+  cover.pts[1] = e.at(hi);
+  cover.count = 2;
+  // A short piece lies within `sag` of its chord; an edge farther than
+  // r + sag from the chord (by more than rounding) blocks none of it.
+  cover.chord0 = cover.pts[0];
+  cover.chord1 = cover.pts[1];
+  double sag = 0;
+  if (e.arc) {
+    const Point c = cover.pts[1] - cover.pts[0];
+    const double q = 0.25 * dot(c, c);
+    const double t = r * r - q;
+    sag = t > 0 ? q / (r + std::sqrt(t)) : r;
+  }
+  const double clear = (r + sag) * (1 + kCoverMargin);
+  cover.clear2 = sag < kFilterSag * r ? clear * clear : -1.0;
+  if (!e.arc) return true;
+  const Point u0 = cover.pts[0] - e.origin;
+  const Point u1 = cover.pts[1] - e.origin;
+  const double c = dot(u0, u1) / (r * r);  // cosine of the piece's angle
+  if (!(c > -0.5)) {
+    cover.count = 0;
+    return false;
+  }
+  // On the bisector at r / cos(angle / 2) from the centre.
+  cover.pts[2] = e.origin + (1 / (1 + c)) * (u0 + u1);
+  cover.count = 3;
+  return true;
+}
+
+bool ElementClipper::cover_of(double lo, double hi, EdgeTree::Cover& cover) const {
+  return covers_ && cover_piece(*e_, lo, hi, r_, cover);
+}
+
+std::vector<double> arc_bounds(const LocalRing& ring, const EdgeTree& tree, double diameter) {
+  const int n = ring.size();
+  std::vector<double> out(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  // Radii D/2 * 2^(-k/2), k = 0 .. kBoundSteps: alpha from 1 down to 1/64.
+  auto radius = [&](int k) { return 0.5 * diameter * std::exp2(-0.5 * k); };
+  auto covered = [&](int i, int k) {
+    const double r = radius(k);
+    const Element e = arc_element(ring, i, r);
+    EdgeTree::Cover cover;
+    return e.length > 0 && cover_piece(e, 0, e.length, r, cover) && tree.blocker(e.origin, 0, cover) >= 0;
+  };
+  for (int i = 0; i < n; ++i) {
+    if (!ring.convex[i] || n <= 2 * kLocal + 1) continue;
+    if (!covered(i, 0)) continue;
+    // Bisection for the smallest covered radius on the grid: covered at hi
+    // (found), taken as not covered at lo. Any covered radius is a valid
+    // bound, so a grid that is not monotone only loosens it.
+    int hi = 0;
+    int lo = kBoundSteps + 1;
+    while (lo - hi > 1) {
+      const int mid = (lo + hi) / 2;
+      if (covered(i, mid)) hi = mid; else lo = mid;
+    }
+    out[static_cast<std::size_t>(i)] = radius(hi);
+  }
+  return out;
+}
+
+bool ElementClipper::recently_blocked(Point m, double inner2, const EdgeTree::Cover* cover) {
+  for (int k = 0; k < kRecent && recent_[k] >= 0; ++k) {
+    const int j = recent_[k];
+    const Point a = ring_.v[j];
+    const Point b = ring_.v[ring_.next(j)];
+    // A cover implies the Lipschitz test (up to its margin), which is only
+    // needed when there is none.
+    if (cover != nullptr && cover->count > 0 ? cover->by(a, b) : segment_distance2(m, a, b) < inner2) {
+      blocked_recently(j);
+      return true;
+    }
+  }
+  return false;
+}
+
+void ElementClipper::blocked_recently(int j) {
+  int k = 0;
+  while (k < kRecent - 1 && recent_[k] != j) ++k;
+  for (; k > 0; --k) recent_[k] = recent_[k - 1];
+  recent_[0] = j;
+}
+
 // The exact free part of [lo, hi], which the applied edges no longer block.
 void ElementClipper::piece(double lo, double hi, Cause left, Cause right, int depth) {
   const Element& e = *e_;
@@ -287,16 +394,26 @@ void ElementClipper::piece(double lo, double hi, Cause left, Cause right, int de
   const Point m = e.at(mid);
   const double h = e.reach(lo, hi, m);
   // Distance to P is 1-Lipschitz and the arc length bounds the chord: an
-  // edge closer than r - h to the middle is closer than r to all of it.
+  // edge closer than r - h to the middle is closer than r to all of it. A
+  // cover is sharper; the edge that last gave one is tried before the tree.
+  EdgeTree::Cover cover;
+  cover_of(lo, hi, cover);
+  const EdgeTree::Cover* c = covers_ ? &cover : nullptr;
+  const double inner = r_ - h;
+  if (covers_ && recently_blocked(m, inner > 0 ? inner * inner : -1.0, c)) return;
   near_.clear();
-  EdgeTree::Near q = tree_.near(m, r_ - h, r_ + h, kExactCap, applied_.data(), stamp_, near_);
-  if (q == EdgeTree::Near::Reject) return;
+  int rejector = -1;
+  EdgeTree::Near q = tree_.near(m, inner, r_ + h, kExactCap, applied_.data(), stamp_, near_, c, &rejector);
+  if (q == EdgeTree::Near::Reject) {
+    blocked_recently(rejector);
+    return;
+  }
   if (q == EdgeTree::Near::Capped && h <= kSmallestPiece * r_) {
     near_.clear();
     q = tree_.near(m, 0, r_ + h, static_cast<std::size_t>(ring_.size()), applied_.data(), stamp_, near_);
   }
   if (free_.size() <= static_cast<std::size_t>(depth)) free_.resize(static_cast<std::size_t>(depth) + 1);
-  clip(lo, hi, left, right, near_, free_[static_cast<std::size_t>(depth)]);
+  clip(lo, hi, left, right, near_, cover, free_[static_cast<std::size_t>(depth)]);
   const std::size_t count = free_[static_cast<std::size_t>(depth)].size();
   if (q == EdgeTree::Near::Complete) {
     for (std::size_t k = 0; k < count; ++k) emit(free_[static_cast<std::size_t>(depth)][k]);
@@ -342,6 +459,8 @@ const std::vector<FreeInterval>& ElementClipper::free_intervals(const Element& e
     skip_[2] = ring_.convex[ring_.next(i)] ? ring_.next(i) : -1;
   }
   if (!(e.length > 0)) return out_;
+  // Blocked at a smaller radius by a margin, so blocked here too.
+  if (e.arc && arc_bound_ != nullptr && r_ >= arc_bound_[i]) return out_;
   ++stamp_;
   const int n = ring_.size();
   const Point m = e.at(0.5 * e.length);
@@ -361,17 +480,35 @@ const std::vector<FreeInterval>& ElementClipper::free_intervals(const Element& e
   const double reach2 = (r_ + h) * (r_ + h);
   near_.clear();
   for (const int j : locals_) {
+    // The skipped edges neither block nor reject.
+    if (j == skip_[0] || j == skip_[1] || j == skip_[2]) continue;
     const double d2 = ring_.edge_distance2(m, j);
     if (d2 < inner2) return out_;
     // Edges out of reach of the element cannot block it.
     if (d2 < reach2) near_.push_back(j);
   }
-  if (!e.arc && tree_.any_within(m, inner)) return out_;
+  // Then an edge whose stadium holds the whole element: a recent one, or
+  // (for a translated edge) one from the tree. A quarter-turn arc is rarely
+  // held by one edge, and a failed search costs more than its clip.
+  EdgeTree::Cover cover;
+  cover_of(0, e.length, cover);
+  if (covers_ && recently_blocked(m, inner2, &cover)) return out_;
+  if (!e.arc) {
+    if (!covers_) {
+      if (tree_.any_within(m, inner)) return out_;
+    } else {
+      const int j = tree_.blocker(m, inner, cover);
+      if (j >= 0) {
+        blocked_recently(j);
+        return out_;
+      }
+    }
+  }
   // The local edges are clipped first and the tree search leaves them out
   // from then on.
   for (const int j : locals_) applied_[static_cast<std::size_t>(j)] = stamp_;
   if (free_.empty()) free_.resize(1);
-  clip(0, e.length, {}, {}, near_, free_[0]);
+  clip(0, e.length, {}, {}, near_, cover, free_[0]);
   if (n <= 2 * kLocal + 1) {
     for (const FreeInterval& f : free_[0]) emit(f);
     return out_;

@@ -3,6 +3,7 @@
 #pragma once
 #include <vector>
 
+#include "convolution/edge_tree.hpp"
 #include "convolution/ring.hpp"
 
 namespace alphadecomp::conv {
@@ -35,6 +36,20 @@ struct Element {
 Element edge_element(const LocalRing& ring, int i, double r);
 Element arc_element(const LocalRing& ring, int i, double r);
 
+// The cover of the piece [lo, hi] of e at radius r (see EdgeTree::Cover):
+// its ends, and for an arc the meeting point of the tangents at the ends;
+// and its chord screen. False (and no polygon) for an arc piece wider than
+// 120 degrees, where that point runs off; covers are only an early out.
+bool cover_piece(const Element& e, double lo, double hi, double r, EdgeTree::Cover& cover);
+
+// Per convex vertex, a radius from which on its whole arc lies in the
+// r-neighbourhood of P (infinity if none was found; alpha-independent). The
+// free part of an arc only shrinks as r grows: the discs tangent at the
+// vertex with centres on one ray are nested. So an arc that one edge's
+// stadium covers (with margin) at some radius is blocked at every larger
+// one, by at least that margin, and needs no clipping there.
+std::vector<double> arc_bounds(const LocalRing& ring, const EdgeTree& tree, double diameter);
+
 // What bounds a free interval: nothing (the element's own end), or the
 // r-neighbourhood of an edge interior or of a vertex, which is the other
 // source of the bridge centred there.
@@ -51,7 +66,6 @@ struct FreeInterval {
   Cause right;
 };
 
-class EdgeTree;
 struct Blocked;
 struct Root;
 struct Roots;
@@ -60,7 +74,8 @@ struct Roots;
 // one clipper serves every element of the ring without allocating per piece.
 class ElementClipper {
  public:
-  ElementClipper(const LocalRing& ring, const EdgeTree& tree, double r);
+  // arc_bound (may be null): arc_bounds() of the ring.
+  ElementClipper(const LocalRing& ring, const EdgeTree& tree, double r, const double* arc_bound = nullptr);
   ~ElementClipper();
   ElementClipper(const ElementClipper&) = delete;
   ElementClipper& operator=(const ElementClipper&) = delete;
@@ -72,17 +87,26 @@ class ElementClipper {
 
  private:
   void clip(double lo, double hi, Cause left, Cause right, const std::vector<int>& near,
-            std::vector<FreeInterval>& free);
+            const EdgeTree::Cover& cover, std::vector<FreeInterval>& free);
   void emit(const FreeInterval& f);
   void circle_roots(int w, Roots& roots);
   void blocked_by_edge(int j, double lo, double hi);
   void piece(double lo, double hi, Cause left, Cause right, int depth);
+  bool cover_of(double lo, double hi, EdgeTree::Cover& cover) const;
+  bool recently_blocked(Point m, double inner2, const EdgeTree::Cover* cover);
+  void blocked_recently(int j);
 
   const LocalRing& ring_;
+  const double* arc_bound_;
   const EdgeTree& tree_;
   double r_;
   const Element* e_ = nullptr;
+  bool covers_;  // whether pieces are tested against covers (see EdgeTree::Cover)
   int skip_[3] = {-1, -1, -1};  // edges that cannot come closer than r to e
+  // The edges that last rejected a whole piece, most recent first: along a
+  // ring the next element's pieces usually lie in the same edge's stadium.
+  static constexpr int kRecent = 2;
+  int recent_[kRecent] = {-1, -1};
   std::vector<int> near_;
   std::vector<int> locals_;
   std::vector<Blocked> blocked_;

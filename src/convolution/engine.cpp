@@ -154,10 +154,12 @@ int pocket_length(const AlphaBridge& b, int n) { return (b.pocket.last - b.pocke
 
 // The points where the alpha-circle at x touches the ring: more than two
 // when x is a vertex of the medial axis at clearance exactly r.
-std::vector<Touch> touches(const BoundaryContext& ctx, const conv::EdgeTree& tree, Point x, double r, double tol) {
-  std::vector<int> near;
+// `near` and `out` are the caller's, so that one bridge after another reuses them.
+void touches(const BoundaryContext& ctx, const conv::EdgeTree& tree, Point x, double r, double tol,
+             std::vector<int>& near, std::vector<Touch>& out) {
+  near.clear();
+  out.clear();
   tree.within(x, r * (1 + kTouchTolerance), static_cast<std::size_t>(ctx.ring.size()), near);
-  std::vector<Touch> out;
   for (const int j : near) {
     const Touch t = cause_touch(ctx.ring, {Cause::Kind::Edge, j}, x);
     if (t.source.kind == Source::Kind::Vertex) {
@@ -171,7 +173,6 @@ std::vector<Touch> touches(const BoundaryContext& ctx, const conv::EdgeTree& tre
     const bool seen = std::any_of(out.begin(), out.end(), [&](const Touch& u) { return close(u.point, t.point, tol); });
     if (!seen) out.push_back(t);
   }
-  return out;
 }
 
 // A circle that touches three or more points is a medial-axis vertex at
@@ -184,10 +185,12 @@ std::vector<AlphaBridge> resolve_vertices(const BoundaryContext& ctx, const conv
   std::vector<AlphaBridge> out;
   std::vector<Point> resolved;
   const int n = ctx.ring.size();
+  std::vector<int> near;
+  std::vector<Touch> t;
   for (const AlphaBridge& b : found) {
     if (std::any_of(resolved.begin(), resolved.end(), [&](Point c) { return close(c, b.center, tol); })) continue;
     const Point x = b.center - ctx.origin;
-    const std::vector<Touch> t = touches(ctx, tree, x, r, tol);
+    touches(ctx, tree, x, r, tol, near, t);
     if (t.size() <= 2) {
       out.push_back(b);
       continue;
@@ -226,6 +229,10 @@ struct PreparedBoundary {
   LocalRing ring;
   conv::EdgeTree tree;
   conv::LoopSums sums;
+  // conv::arc_bounds, built when the shape is asked for a second time: they
+  // cost about one alpha and only pay off over several (the results are the
+  // same with or without them).
+  std::vector<double> arc_bound;
 };
 
 struct Prepared {
@@ -256,7 +263,12 @@ bool same_shape(const Shape& a, const Shape& b) {
 // vertices, far less than the trees and the holes' Voronoi diagrams.
 const Prepared& prepared(const Shape& shape) {
   thread_local std::unique_ptr<Prepared> last;
-  if (last != nullptr && same_shape(last->shape, shape)) return *last;
+  if (last != nullptr && same_shape(last->shape, shape)) {
+    for (auto& b : last->boundaries) {
+      if (b->arc_bound.empty()) b->arc_bound = conv::arc_bounds(b->ring, b->tree, shape.diameter);
+    }
+    return *last;
+  }
   last.reset();
   auto p = std::make_unique<Prepared>();
   p->shape = shape;
@@ -283,7 +295,7 @@ std::vector<AlphaBridge> convolution_bridges(const Shape& shape, double alpha) {
     if (k > 0 && pb.root.radius < r) continue;  // no alpha-circle fits in this hole
     const LocalRing& ring = pb.ring;
     const BoundaryContext ctx{shape, ring, pb.sums, origin};
-    conv::ElementClipper clipper(ring, pb.tree, r);
+    conv::ElementClipper clipper(ring, pb.tree, r, pb.arc_bound.empty() ? nullptr : pb.arc_bound.data());
     std::vector<AlphaBridge> raw;
     for (int i = 0; i < ring.size(); ++i) {
       collect_element(ctx, clipper, conv::edge_element(ring, i, r), raw);

@@ -1,6 +1,7 @@
 // Private: one boundary of a normalised shape in local coordinates, with the
 // per-edge data every convolution step needs.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -29,6 +30,17 @@ inline double segment_distance2(Point p, Point a, Point b) {
   const double c = cross(d, f);
   return c * c / dd;
 }
+// Squared distance between segments ab and cd (either may be a point).
+inline double segments_distance2(Point a, Point b, Point c, Point d) {
+  const double o1 = cross(b - a, c - a);
+  const double o2 = cross(b - a, d - a);
+  const double o3 = cross(d - c, a - c);
+  const double o4 = cross(d - c, b - c);
+  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))) return 0;
+  const double x = std::min(segment_distance2(a, c, d), segment_distance2(b, c, d));
+  const double y = std::min(segment_distance2(c, a, b), segment_distance2(d, a, b));
+  return std::min(x, y);
+}
 inline double segment_distance(Point p, Point a, Point b) { return std::sqrt(segment_distance2(p, a, b)); }
 
 // Boundary `k` shifted by -origin. Coordinates near the origin keep the
@@ -40,6 +52,7 @@ struct LocalRing {
   std::vector<Point> normal;  // outward (right) unit normal of edge i
   std::vector<double> length; // length of edge i
   std::vector<char> convex;   // vertex i is a left turn (interior angle < pi)
+  double mean_length = 0;     // of the edges
 
   [[nodiscard]] int size() const { return static_cast<int>(v.size()); }
   [[nodiscard]] int next(int i) const { return i + 1 == size() ? 0 : i + 1; }
