@@ -12,22 +12,13 @@
 
 #include "alphadecomp/bridges.hpp"
 #include "alphadecomp/geometry.hpp"
+#include "bench_shapes.hpp"
 
 namespace {
 
 using namespace alphadecomp;
 
-Shape star(int n) {
-  std::mt19937 rng(2012);
-  std::uniform_real_distribution<double> radius(600, 1000);
-  Polygon p;
-  for (int i = 0; i < n; ++i) {
-    const double phi = i * 2 * std::numbers::pi / n;
-    const double rho = radius(rng);
-    p.outer.push_back({std::round(rho * std::cos(phi)), std::round(rho * std::sin(phi))});
-  }
-  return normalize(p);
-}
+Shape star(int n) { return normalize(bench::random_star(n, 2012)); }
 
 // The pixel outline of a digital disc of radius `radius` (pixel edges only).
 Shape staircase_disc(int radius) {

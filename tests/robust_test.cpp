@@ -343,6 +343,17 @@ TEST(RobustLarge, TracingOf100kVerticesRunsThroughThePipeline) {
   EXPECT_GE(components(r), 1u);
 }
 
+// Hundreds of intolerable minima with thousands of conflicting cut sets: the
+// knapsack and the fallbacks must stay polynomial and small (this took 17 s
+// before the bitset knapsack; ctest's timeout is the only clock here).
+TEST(RobustSpiky, RandomStarsWithManyMinimaAreDecomposed) {
+  for (const int n : {64, 256, 1024}) {
+    const Outcome r = run(alphadecomp::testing::random_star(2024u + static_cast<unsigned>(n), n, 38000, 64000));
+    EXPECT_GT(components(r), static_cast<std::size_t>(n / 10)) << n;
+    EXPECT_EQ(r.result.decomposition.stats.unresolved, 0) << n;
+  }
+}
+
 TEST(RobustLimits, LoadRefusesMoreVerticesThanTheLimit) {
   const auto path = std::filesystem::temp_directory_path() / "robust_limit_test.wkt";
   {

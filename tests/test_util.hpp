@@ -9,8 +9,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
+#include <random>
 #include <sstream>
 #include <string>
+
+#include "alphadecomp/geometry.hpp"
 
 namespace alphadecomp::testing {
 
@@ -24,6 +28,20 @@ inline std::filesystem::path data_dir() {
 }
 
 inline std::filesystem::path test_data() { return ALPHADECOMP_TEST_DATA; }
+
+// A star of n vertices at radii drawn uniformly from [r0, r1]: simple, and
+// with about half of its vertices reflex, a hard case for every stage.
+inline Polygon random_star(unsigned seed, int n, double r0, double r1) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> radius(r0, r1);
+  Polygon p;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * std::numbers::pi * i / n;
+    const double r = radius(rng);
+    p.outer.push_back({std::round(r * std::cos(t)), std::round(r * std::sin(t))});
+  }
+  return p;
+}
 
 // A shell command's exit code and its stdout and stderr together.
 struct ShellRun {

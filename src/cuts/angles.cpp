@@ -1,6 +1,7 @@
 // Section 5.2: when diagonals at a vertex leave it no reflex angle, and the
 // minimum cut sets that do so.
 #include <algorithm>
+#include <optional>
 
 #include "alphadecomp/cuts.hpp"
 #include "alphadecomp/errors.hpp"
@@ -103,6 +104,23 @@ bool resolves(const Shape& shape, VertexRef v, const std::vector<Cut>& cuts) {
   for (const Ray& r : incident_rays(shape, c, v, cuts)) directions.push_back(r.direction);
   return detail::splits_into_non_reflex(c, directions);
 }
+
+namespace detail {
+
+std::optional<Corner> reflex_wedge(const Shape& shape, VertexRef v, const std::vector<Cut>& cuts) {
+  const Corner c = corner(shape, v);
+  if (!c.reflex()) return std::nullopt;
+  IVec from = c.out;
+  for (const Ray& r : incident_rays(shape, c, v, cuts)) {
+    if (!c.inside(r.direction)) continue;
+    if (!at_most_pi(from, r.direction)) return Corner{c.apex, from, r.direction};
+    from = r.direction;
+  }
+  if (!at_most_pi(from, c.in)) return Corner{c.apex, from, c.in};
+  return std::nullopt;
+}
+
+}  // namespace detail
 
 std::vector<CutSet> minimum_cut_sets(const Shape& shape, VertexRef v, const std::vector<Cut>& diagonals) {
   const detail::Corner c = detail::corner(shape, v);

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "alphadecomp/features.hpp"
@@ -49,6 +50,11 @@ inline bool at_most_pi(IVec a, IVec b) {
 // angle counts as resolved).
 bool splits_into_non_reflex(const Corner& c, const std::vector<IVec>& sorted_directions);
 
+// The angle at v above pi that P's edges and the given cuts at v leave (cuts
+// that do not end at v are ignored), as a corner from its first side
+// counter-clockwise to its second; none when v is resolved.
+std::optional<Corner> reflex_wedge(const Shape& shape, VertexRef v, const std::vector<Cut>& cuts);
+
 // Pocket minima by vertex; when two features share a vertex the first (the
 // most concave, by FeatureSet's order) wins.
 class FeatureIndex {
@@ -62,5 +68,9 @@ class FeatureIndex {
   const FeatureSet* features_;
   std::map<VertexRef, int> index_;
 };
+
+// make_cut() without its checks, for callers that score many cuts of one
+// feature set (the index is built once).
+Cut scored_cut(const Shape& shape, const FeatureIndex& index, VertexRef s, VertexRef t);
 
 }  // namespace alphadecomp::detail

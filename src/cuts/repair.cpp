@@ -23,12 +23,20 @@ std::vector<Cut> repair_cuts(const Shape& shape, const FeatureSet& features, Ver
       pairs.emplace_back(std::min(u, v), std::max(u, v));
     }
   }
-  const std::vector<char> proper = proper_diagonals(shape, pairs);
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    if (!proper[i]) continue;
-    Cut c = make_cut(shape, features, pairs[i].first, pairs[i].second);
-    if (resolves(shape, v, {c})) out.push_back(c);
+  // Whether a cut resolves v depends only on its direction, which is cheap;
+  // properness walks the cut through the polygon, so it is asked last.
+  const detail::FeatureIndex index(features);
+  std::vector<VertexPair> resolving;
+  std::vector<Cut> cuts;
+  for (const VertexPair& pair : pairs) {
+    Cut c = detail::scored_cut(shape, index, pair.first, pair.second);
+    if (!resolves(shape, v, {c})) continue;
+    resolving.push_back(pair);
+    cuts.push_back(c);
   }
+  const std::vector<char> proper = proper_diagonals(shape, resolving);
+  for (std::size_t i = 0; i < resolving.size(); ++i)
+    if (proper[i]) out.push_back(cuts[i]);
   // Best score first, ties in canonical order.
   std::sort(out.begin(), out.end(), [](const Cut& a, const Cut& b) {
     if (a.score != b.score) return a.score > b.score;

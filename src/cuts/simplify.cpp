@@ -30,7 +30,11 @@ void check_feature_set(const Polygon& p, const FeatureSet& features) {
   }
 }
 
-Cut scored_cut(const Shape& shape, const detail::FeatureIndex& index, VertexRef s, VertexRef t) {
+}  // namespace
+
+namespace detail {
+
+Cut scored_cut(const Shape& shape, const FeatureIndex& index, VertexRef s, VertexRef t) {
   if (t < s) std::swap(s, t);
   Cut c;
   c.from = s;
@@ -42,7 +46,7 @@ Cut scored_cut(const Shape& shape, const detail::FeatureIndex& index, VertexRef 
   return c;
 }
 
-}  // namespace
+}  // namespace detail
 
 SimplifiedPolygon simplified_polygon(const Shape& shape, const FeatureSet& features) {
   const Polygon& p = shape.polygon;
@@ -72,7 +76,7 @@ double vertex_concavity(const FeatureSet& features, VertexRef v) {
 Cut make_cut(const Shape& shape, const FeatureSet& features, VertexRef s, VertexRef t) {
   detail::grid_vertex(shape, s);
   detail::grid_vertex(shape, t);
-  return scored_cut(shape, detail::FeatureIndex(features), s, t);
+  return detail::scored_cut(shape, detail::FeatureIndex(features), s, t);
 }
 
 CandidateCuts candidate_cuts(const Shape& shape, const FeatureSet& features) {
@@ -85,7 +89,7 @@ CandidateCuts candidate_cuts(const Shape& shape, const FeatureSet& features) {
   out.candidates = static_cast<int>(pairs.size());
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     if (proper[i])
-      out.cuts.push_back(scored_cut(shape, index, pairs[i].first, pairs[i].second));
+      out.cuts.push_back(detail::scored_cut(shape, index, pairs[i].first, pairs[i].second));
     else
       ++out.improper;
   }

@@ -56,7 +56,7 @@ void add_fallback(const Shape& shape, const FeatureSet& features, const std::vec
   for (VertexRef v : minima) {
     const bool by_steiner = std::any_of(fb.steiner.begin(), fb.steiner.end(), [&](const auto& s) { return s.from == v; });
     if (by_steiner || resolves(shape, v, vertex_cuts)) continue;
-    const auto c = detail::steiner_cut(shape, features, v, obstacles);
+    const auto c = detail::steiner_cut(shape, features, v, obstacles, vertex_cuts);
     if (!c) {
       // No grid point in the cone (float input): two diagonals of P may still do.
       const std::vector<Cut> set = detail::vertex_cut_set(shape, features, v, obstacles);

@@ -88,13 +88,41 @@ bool clear_of(const IPoint& v, const IPoint& q, const std::vector<Segment>& obst
 
 class Finder {
  public:
-  Finder(const Shape& shape, const FeatureSet& features, VertexRef v, const std::vector<Segment>& obstacles)
-      : shape_(shape), index_(features), v_(v), corner_(corner(shape, v)), grid_(to_grid(shape.grid, shape.polygon)),
-        edges_(edges_of(grid_)), obstacles_(obstacles) {}
+  Finder(const Shape& shape, const FeatureSet& features, VertexRef v, const Corner& wedge,
+         const std::vector<Segment>& obstacles)
+      : shape_(shape), index_(features), v_(v), corner_(wedge), grid_(to_grid(shape.grid, shape.polygon)),
+        edges_(edges_of(grid_)), obstacles_(obstacles) {
+    // clear() runs for many candidate points of one apex; an edge farther
+    // from the apex than the candidate cannot meet the cut, so the edges are
+    // visited nearest first and the scan stops early.
+    // Only edges that can reach the window of accept() matter: an edge with
+    // both ends beyond one of its sides cannot meet a cut inside it. The sides
+    // are those of at_most_pi(), which lets a cut lean out by the snapping
+    // tolerance of parallel_up_to_snapping(); the margins below cover it for
+    // the longest possible cut.
+    reach_.reserve(edges_.size());
+    double longest = 0;
+    for (const EdgeAt& e : edges_) {
+      reach_.push_back(apex_distance(e));
+      longest = std::max({longest, length_of(e.a - corner_.apex), length_of(e.b - corner_.apex)});
+    }
+    const IVec w0{-corner_.in.x, -corner_.in.y};
+    const IVec w1{-corner_.out.x, -corner_.out.y};
+    const double m0 = (std::sqrt(2.0) * (length_of(w0) + longest) + 2) * (1 + 1e-9) + 1;
+    const double m1 = (std::sqrt(2.0) * (length_of(w1) + longest) + 2) * (1 + 1e-9) + 1;
+    for (std::size_t i = 0; i < edges_.size(); ++i) {
+      const IVec a = edges_[i].a - corner_.apex, b = edges_[i].b - corner_.apex;
+      const bool beyond0 = static_cast<double>(cross(w0, a)) < -m0 && static_cast<double>(cross(w0, b)) < -m0;
+      const bool beyond1 = static_cast<double>(cross(a, w1)) < -m1 && static_cast<double>(cross(b, w1)) < -m1;
+      if (!beyond0 && !beyond1) order_.push_back(i);
+    }
+    std::sort(order_.begin(), order_.end(), [&](std::size_t x, std::size_t y) { return reach_[x] < reach_[y]; });
+  }
 
   std::optional<SteinerCut> find() {
     if (!corner_.reflex()) return std::nullopt;
-    // The cone where one ray resolves v: from -in counter-clockwise to -out.
+    // The cone where one ray resolves v (the wedge, when cuts at v narrow it):
+  // from -in counter-clockwise to -out.
     const IVec w0{-corner_.in.x, -corner_.in.y};
     const IVec w1{-corner_.out.x, -corner_.out.y};
     std::vector<Near> near;
@@ -194,12 +222,28 @@ class Finder {
   // end (and then not collinear with it), meets the closed segment vq.
   bool clear(const EdgeAt& target, const IPoint& q, bool q_is_vertex) const {
     const IPoint& v = corner_.apex;
-    for (const EdgeAt& e : edges_) {
+    const double dx = static_cast<double>(q.x - v.x), dy = static_cast<double>(q.y - v.y);
+    const double length = std::hypot(dx, dy);
+    // Far above the rounding of a distance between grid points (< 2^29 units).
+    const double limit = length * (1 + 1e-9) + 1;
+    for (const std::size_t i : order_) {
+      if (reach_[i] > limit) break;
+      const EdgeAt& e = edges_[i];
       if (e.a == v || e.b == v) continue;
       if (q_is_vertex ? (e.a == q || e.b == q) : (e.boundary == target.boundary && e.index == target.index)) continue;
       if (sx::segments_meet(v, q, e.a, e.b)) return false;
     }
     return clear_of(v, q, obstacles_);
+  }
+
+  static double length_of(IVec d) { return std::hypot(static_cast<double>(d.x), static_cast<double>(d.y)); }
+
+  double apex_distance(const EdgeAt& e) const {
+    const double ax = static_cast<double>(e.a.x - corner_.apex.x), ay = static_cast<double>(e.a.y - corner_.apex.y);
+    const double dx = static_cast<double>(e.b.x - e.a.x), dy = static_cast<double>(e.b.y - e.a.y);
+    const double len2 = dx * dx + dy * dy;
+    const double t = len2 > 0 ? std::clamp(-(ax * dx + ay * dy) / len2, 0.0, 1.0) : 0.0;
+    return std::hypot(ax + t * dx, ay + t * dy);
   }
 
   const Shape& shape_;
@@ -208,14 +252,18 @@ class Finder {
   Corner corner_;
   IPolygon grid_;
   std::vector<EdgeAt> edges_;
+  std::vector<double> reach_;       // per edge: its distance from the apex
+  std::vector<std::size_t> order_;  // the edges that can block a cut, by reach_, nearest first
   const std::vector<Segment>& obstacles_;
 };
 
 }  // namespace
 
 std::optional<SteinerCut> steiner_cut(const Shape& shape, const FeatureSet& features, VertexRef v,
-                                      const std::vector<Segment>& obstacles) {
-  return Finder(shape, features, v, obstacles).find();
+                                      const std::vector<Segment>& obstacles, const std::vector<Cut>& at_v) {
+  const std::optional<Corner> wedge = reflex_wedge(shape, v, at_v);
+  if (!wedge) return std::nullopt;
+  return Finder(shape, features, v, *wedge, obstacles).find();
 }
 
 std::vector<Cut> vertex_cut_set(const Shape& shape, const FeatureSet& features, VertexRef v,
@@ -227,14 +275,36 @@ std::vector<Cut> vertex_cut_set(const Shape& shape, const FeatureSet& features, 
       const VertexRef u{static_cast<int>(k), static_cast<int>(i)};
       if (!(u == v)) pairs.emplace_back(std::min(u, v), std::max(u, v));
     }
-  const std::vector<char> proper = proper_diagonals(shape, pairs);
   const IPoint apex = grid_vertex(shape, v);
-  std::vector<Cut> cuts;
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    if (!proper[i]) continue;
-    const VertexRef u = pairs[i].first == v ? pairs[i].second : pairs[i].first;
-    if (clear_of(apex, grid_vertex(shape, u), obstacles)) cuts.push_back(make_cut(shape, features, v, u));
+  const FeatureIndex index(features);
+  auto usable = [&](const std::vector<VertexPair>& candidates) {
+    const std::vector<char> proper = proper_diagonals(shape, candidates);
+    std::vector<Cut> cuts;
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      if (!proper[i]) continue;
+      const VertexRef u = candidates[i].first == v ? candidates[i].second : candidates[i].first;
+      if (clear_of(apex, grid_vertex(shape, u), obstacles)) cuts.push_back(scored_cut(shape, index, v, u));
+    }
+    return cuts;
+  };
+  // Fewer cuts win, so when one diagonal alone can resolve v the answer is
+  // the best such diagonal, and only the (few) pairs whose direction resolves
+  // v need the costly properness test. Ties keep the first in pair order, as
+  // minimum_cut_sets() orders single-cut sets by diagonal.
+  const Corner c = corner(shape, v);
+  std::vector<VertexPair> alone;
+  for (const VertexPair& pair : pairs) {
+    const VertexRef u = pair.first == v ? pair.second : pair.first;
+    if (splits_into_non_reflex(c, {grid_vertex(shape, u) - apex})) alone.push_back(pair);
   }
+  const std::vector<Cut> singles = usable(alone);
+  if (!singles.empty()) {
+    const Cut* best = &singles.front();
+    for (const Cut& cut : singles)
+      if (cut.score > best->score) best = &cut;
+    return {*best};
+  }
+  const std::vector<Cut> cuts = usable(pairs);
   const std::vector<CutSet> sets = minimum_cut_sets(shape, v, cuts);
   const CutSet* best = nullptr;
   double best_score = 0;

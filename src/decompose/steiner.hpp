@@ -29,8 +29,10 @@ using Segment = std::pair<IPoint, IPoint>;
 // Exact on shape.grid: the cut is a proper segment of P and meets none of the
 // `obstacles` (other cuts) except at a shared end. nullopt when no grid point
 // of the nearest edges qualifies.
+// Cuts already at v (`at_v`; others are ignored) narrow the cone to the one
+// angle above pi that they leave.
 std::optional<SteinerCut> steiner_cut(const Shape& shape, const FeatureSet& features, VertexRef v,
-                                      const std::vector<Segment>& obstacles);
+                                      const std::vector<Segment>& obstacles, const std::vector<Cut>& at_v = {});
 
 // The second fallback, for a minimum whose reflex cone holds no grid point that
 // one cut can reach (arbitrary float polygons: hole2.poly): the best minimum
