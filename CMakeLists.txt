@@ -20,9 +20,12 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
+# Tests run several times slower under the sanitizers; their timeouts scale.
+set(ALPHADECOMP_TEST_TIMEOUT 1200)
 if(ALPHADECOMP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  set(ALPHADECOMP_TEST_TIMEOUT 4800)
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -88,7 +91,7 @@ if(ALPHADECOMP_TESTS)
     if(name MATCHES "^cli_")
       add_dependencies(${name} alphadecomp_cli)
     endif()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ALPHADECOMP_TEST_TIMEOUT})
   endforeach()
 endif()
 
@@ -131,7 +134,8 @@ if(ALPHADECOMP_TESTS)
   # installed package alone, as a consumer would.
   add_test(NAME install_and_consume
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
-            -DGENERATOR=${CMAKE_GENERATOR} -P ${PROJECT_SOURCE_DIR}/cmake/install_test.cmake)
+            -DGENERATOR=${CMAKE_GENERATOR} -DSANITIZE=${ALPHADECOMP_SANITIZE}
+            -P ${PROJECT_SOURCE_DIR}/cmake/install_test.cmake)
   set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
 endif()
 
@@ -175,5 +179,5 @@ if(ALPHADECOMP_TESTS)
   add_test(NAME explore_browser
     COMMAND bash ${PROJECT_SOURCE_DIR}/tests/explore_browser_test.sh $<TARGET_FILE:alphadecomp_cli>
             ${PROJECT_BINARY_DIR}/explore-browser)
-  set_tests_properties(explore_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  set_tests_properties(explore_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${ALPHADECOMP_TEST_TIMEOUT})
 endif()

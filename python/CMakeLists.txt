@@ -41,8 +41,17 @@ if(ALPHADECOMP_TESTS)
     add_test(NAME python_bindings
       COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties(python_bindings PROPERTIES TIMEOUT 1200
-      ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:alphadecomp_py>;ALPHADECOMP_DATA=${ALPHADECOMP_DATA_DIR};ALPHADECOMP_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;ALPHADECOMP_CLI=$<TARGET_FILE:alphadecomp_cli>;ALPHADECOMP_EXAMPLES=${PROJECT_SOURCE_DIR}/examples/python;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+    # The interpreter is not sanitized, so the runtimes are preloaded; Python
+    # itself does not free everything at exit, so leak checking is off here.
+    set(sanitizer_env "")
+    if(ALPHADECOMP_SANITIZE)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_lib OUTPUT_STRIP_TRAILING_WHITESPACE)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan_lib OUTPUT_STRIP_TRAILING_WHITESPACE)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE stdcxx_lib OUTPUT_STRIP_TRAILING_WHITESPACE)
+      set(sanitizer_env "LD_PRELOAD=${asan_lib}:${ubsan_lib}:${stdcxx_lib};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;")
+    endif()
+    set_tests_properties(python_bindings PROPERTIES TIMEOUT ${ALPHADECOMP_TEST_TIMEOUT}
+      ENVIRONMENT "${sanitizer_env}PYTHONPATH=$<TARGET_FILE_DIR:alphadecomp_py>;ALPHADECOMP_DATA=${ALPHADECOMP_DATA_DIR};ALPHADECOMP_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;ALPHADECOMP_CLI=$<TARGET_FILE:alphadecomp_cli>;ALPHADECOMP_EXAMPLES=${PROJECT_SOURCE_DIR}/examples/python;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
   else()
     message(STATUS "alphadecomp: ${Python_EXECUTABLE} lacks pytest or numpy; the Python tests are not registered")
   endif()
