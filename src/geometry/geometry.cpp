@@ -12,6 +12,7 @@
 #include <string>
 
 #include "alphadecomp/errors.hpp"
+#include "io/ring_locator.hpp"
 
 namespace alphadecomp {
 
@@ -323,10 +324,14 @@ void validate_input(const Polygon& input) {
     return std::unique(v.begin(), v.end()) - v.begin();
   };
   if (distinct(input.outer) < 3) throw InputError("outer boundary has fewer than 3 distinct vertices");
+  // Traced images bring tens of thousands of noise holes: one scan of the
+  // outer ring per hole vertex would be quadratic.
+  if (input.holes.empty()) return;
+  const io_detail::RingLocator outer(input.outer);
   for (std::size_t k = 0; k < input.holes.size(); ++k) {
     const Ring& h = input.holes[k];
     for (std::size_t i = 0; i < h.size(); ++i) {
-      if (locate(input.outer, h[i]) < 0) {
+      if (outer.locate(h[i]) < 0) {
         throw InputError("hole " + std::to_string(k + 1) + " lies outside the outer boundary", "", 0,
                          static_cast<int>(i));
       }
