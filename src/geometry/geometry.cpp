@@ -717,12 +717,30 @@ IPolygon close_contacts(const IPolygon& p, i64 half) {
   return IPolygon{std::move(largest->outer), std::move(largest->holes)};
 }
 
+// Moving a vertex of a contact can leave a hole on the wrong side of the outer
+// ring where the two share a run of collinear edges (fuzzing found one: a
+// sliver hole left outside, so P's area was wrong). Every hole's vertices must
+// stay inside the outer ring; a vertex strictly inside a hole's edge chain is
+// at least one grid step from the outer ring, far above the locator's rounding.
+void require_nested(const IPolygon& p) {
+  if (p.holes.empty()) return;
+  Ring outer;
+  outer.reserve(p.outer.size());
+  for (const IPoint& q : p.outer) outer.push_back({static_cast<double>(q.x), static_cast<double>(q.y)});
+  const io_detail::RingLocator locator(outer);
+  for (std::size_t k = 0; k < p.holes.size(); ++k)
+    for (const IPoint& q : p.holes[k])
+      if (locator.locate({static_cast<double>(q.x), static_cast<double>(q.y)}) <= 0)
+        throw GeometryError("a hole left the outer ring while separating contacts", static_cast<int>(k + 1), 0);
+}
+
 Shape make_shape(const Grid& g, Piece piece) {
   IPolygon ip{std::move(piece.outer), std::move(piece.holes)};
   for (i64 half = 1;; half *= 4) {
     IPolygon opened = ip;
     try {
       separate_touching(opened);
+      require_nested(opened);
       ip = std::move(opened);
       break;
     } catch (const GeometryError&) {
