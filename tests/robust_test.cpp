@@ -437,19 +437,5 @@ TEST(RobustRegress, EveryRegressionFileRunsThroughThePipeline) {
   }
 }
 
-// Fuzz findings not fixed yet (tests/data/regress-open/README.md); kept here so
-// that the next fix has them at hand.
-TEST(RobustRegress, DISABLED_OpenFindings) {
-  const auto dir = testing::test_data() / "regress-open";
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir))
-    if (e.is_regular_file() && e.path().extension() != ".md") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  for (const auto& f : files) {
-    SCOPED_TRACE(f.filename().string());
-    replay(f);
-  }
-}
-
 }  // namespace
 }  // namespace alphadecomp

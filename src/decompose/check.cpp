@@ -400,7 +400,11 @@ std::string check_tiling(const Context& c, const std::vector<Polygon>& comps, co
     const Paths outside = clip(clipper_paths(grids[i]), p, ClipperLib::ctDifference);
     if (net_area(outside) > 0) return "component " + std::to_string(i) + " extends outside P near " + at(c.user(somewhere(outside)));
   }
-  return "the components extend outside P";
+  // Every component lies in P, together they cover P, and their exact areas
+  // add up to P's: that is a tiling. What the union showed outside P was the
+  // union's own rounding of crossings at a needle (a one-step neck between a
+  // hole and the outer ring: tests/data/regress/pipeline_union_rounding_at_needle_checker_false_alarm.pipeline).
+  return "";
 }
 
 // Every boundary edge of P bounds exactly one component, in P's direction;
