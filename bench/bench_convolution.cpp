@@ -69,7 +69,7 @@ void BM_CheckStaircase(benchmark::State& state) {
   state.counters["bridges"] = static_cast<double>(b.size());
 }
 
-#define ALPHAS Arg(5)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond)
+#define ALPHAS Arg(1)->Arg(2)->Arg(5)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_ConvolutionStar)->ALPHAS;
 BENCHMARK(BM_ConvolutionStaircase)->ALPHAS;
 BENCHMARK(BM_CheckStaircase)->ALPHAS;

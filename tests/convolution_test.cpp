@@ -12,6 +12,7 @@
 #include "alphadecomp/convolution.hpp"
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/geometry.hpp"
+#include "convolution/edge_grid.hpp"
 #include "convolution/edge_tree.hpp"
 #include "convolution/elements.hpp"
 #include "convolution/ring.hpp"
@@ -640,4 +641,78 @@ TEST(Convolution, SameBridgesWithAndWithoutArcBounds) {
     }
   }
   EXPECT_GT(bridges, 500);
+}
+
+// The grid's queries against brute force over all edges, on staircases and
+// random stars (long diagonal edges crossing many cells), at cell sizes from
+// a fraction of an edge to most of the shape, with query points on and off
+// the grid.
+TEST(ConvolutionGeometry, EdgeGridQueriesMatchBruteForce) {
+  std::mt19937 rng(2468);
+  std::vector<Shape> shapes{staircase_disc(30), staircase_bay()};
+  for (int t = 0; t < 6; ++t) shapes.push_back(random_star(rng, 10 + 15 * t));
+  int hits = 0;
+  int rejects = 0;
+  for (const Shape& s : shapes) {
+    const conv::LocalRing ring = conv::make_local_ring(s.polygon, 0, s.mec.center);
+    const int n = ring.size();
+    const double m = ring.mean_length;
+    for (const double cell : {0.3 * m, m, 2.5 * m, 0.2 * s.diameter, s.diameter}) {
+      const conv::EdgeGrid grid(ring, cell, 1u << 20);
+      ASSERT_TRUE(grid.usable());
+      std::uniform_real_distribution<double> coord(-0.7 * s.diameter, 0.7 * s.diameter);
+      std::uniform_real_distribution<double> radius(0.01, 1.5 * cell);
+      std::vector<int> skip(static_cast<std::size_t>(n), 0);
+      for (int q = 0; q < 300; ++q) {
+        // Half the queries at a vertex, where edges crowd.
+        const Point v = ring.v[static_cast<std::size_t>(q % n)];
+        const Point p = q % 2 == 0 ? Point{coord(rng), coord(rng)} : Point{v.x + 0.1 * coord(rng) / s.diameter, v.y};
+        const double rad = radius(rng);
+        const double reject = q % 3 == 0 ? 0.3 * rad : -1.0;
+        for (int j = 0; j < n; ++j) skip[static_cast<std::size_t>(j)] = (j + q) % 5 == 0 ? q + 1 : 0;
+        std::vector<int> within_brute;
+        std::vector<int> near_brute;
+        bool any = false;
+        bool rejected = false;
+        for (int j = 0; j < n; ++j) {
+          const double d2 = ring.edge_distance2(p, j);
+          if (d2 < rad * rad) {
+            within_brute.push_back(j);
+            any = true;
+            if (skip[static_cast<std::size_t>(j)] != q + 1) near_brute.push_back(j);
+          }
+          if (reject > 0 && d2 < reject * reject) rejected = true;
+        }
+        EXPECT_EQ(grid.any_within(p, rad), any);
+        std::vector<int> got;
+        grid.within(p, rad, got);
+        std::sort(got.begin(), got.end());
+        EXPECT_EQ(got, within_brute);
+        got.assign(1, -7);  // appends after what is there
+        const bool rej = grid.near(p, reject, rad, skip.data(), q + 1, got);
+        ASSERT_EQ(rej, rejected);
+        ASSERT_FALSE(got.empty());
+        EXPECT_EQ(got.front(), -7);
+        if (rej) {
+          EXPECT_EQ(got.size(), 1u);
+          ++rejects;
+          continue;
+        }
+        std::sort(got.begin() + 1, got.end());
+        EXPECT_EQ(std::vector<int>(got.begin() + 1, got.end()), near_brute);
+        hits += static_cast<int>(near_brute.size());
+      }
+    }
+  }
+  EXPECT_GT(hits, 1000);
+  EXPECT_GT(rejects, 50);
+}
+
+// Too fine a grid is refused; the engine then stays with the tree.
+TEST(ConvolutionGeometry, EdgeGridRefusesTooManyCells) {
+  const Shape s = staircase_disc(20);
+  const conv::LocalRing ring = conv::make_local_ring(s.polygon, 0, s.mec.center);
+  EXPECT_FALSE(conv::EdgeGrid(ring, 0.01, 1000).usable());
+  EXPECT_FALSE(conv::EdgeGrid(ring, 0, 1000).usable());
+  EXPECT_TRUE(conv::EdgeGrid(ring, 5, 1000).usable());
 }

@@ -102,24 +102,7 @@ class EdgeTree {
   std::vector<Box> edge_box_;
   std::vector<double> key_;  // split keys of edge j: 2j along x, 2j + 1 along y
   std::vector<Node> nodes_;
-  // An edge with what its distance test needs, so no division is left.
-  struct Segment {
-    Point a, b;
-    Point d;        // b - a
-    double dd;      // |d|^2
-    double inv_dd;  // 1 / |d|^2
-    [[nodiscard]] double distance2(Point p) const {
-      const Point f = p - a;
-      const double t = dot(f, d);
-      if (t <= 0) return dot(f, f);
-      if (t >= dd) {
-        const Point g = p - b;
-        return dot(g, g);
-      }
-      const double c = cross(d, f);
-      return c * c * inv_dd;
-    }
-  };
+  using Segment = EdgeSegment;
   std::vector<Segment> segments_;  // the edges in order_'s order
 };
 

@@ -43,15 +43,6 @@ LocalRing make_local_ring(const Polygon& polygon, int k, Point origin) {
   return out;
 }
 
-double Element::reach(double lo, double hi, Point mid) const {
-  if (!arc) return 0.5 * (hi - lo);
-  // On a circle the distance grows with the angle up to a half turn, so the
-  // far end of the piece is the farthest point.
-  const double a = norm(at(lo) - mid);
-  const double b = norm(at(hi) - mid);
-  return a > b ? a : b;
-}
-
 namespace {
 // 1 - cos(theta) from the cosine and sine, without cancellation near 0.
 double one_minus_cos(double c, double s) { return c > 0 ? s * s / (1 + c) : 1 - c; }
@@ -102,6 +93,15 @@ constexpr int kBoundSteps = 12;
 // Only pieces of arcs this close to their chord (relative to r) are
 // screened by the chord's distance to an edge before the exact clip.
 constexpr double kFilterSag = 0.05;
+// The grid's cell side, relative to r, and its largest number of cells per edge.
+constexpr double kGridCell = 2.0;
+constexpr std::size_t kGridCellsPerEdge = 16;
+// A grid is only built for at least this many edges and with at least this
+// many cells per edge, and used when its non-empty cells hold at most
+// kGridMaxFill edges on average.
+constexpr std::size_t kGridFrom = 64;
+constexpr double kGridMinCellsPerEdge = 0.25;
+constexpr double kGridMaxFill = 16;
 
 struct Root {
   double s;
@@ -136,7 +136,7 @@ double arc_parameter(const Element& e, Point q) {
   return one_minus_cos(c / l, s / l);
 }
 
-void roots_with_segment(const Element& e, Point a, Point b, Cause cause, Roots& out) {
+inline void roots_with_segment(const Element& e, Point a, Point b, Cause cause, Roots& out) {
   const Point w = b - a;
   if (!e.arc) {
     const double den = cross(e.dir, w);
@@ -160,41 +160,42 @@ void roots_with_segment(const Element& e, Point a, Point b, Cause cause, Roots& 
   }
 }
 
-void roots_with_circle(const Element& e, Point center, double r, Cause cause, Roots& out) {
+// The parameters (in no particular order) where e crosses the circle of
+// radius r around `center`; returns how many.
+int circle_parameters(const Element& e, Point center, double r, double* out) {
   if (!e.arc) {
     const Point f = e.origin - center;
     const double bq = dot(e.dir, f);
     const double disc = bq * bq - (dot(f, f) - r * r);
-    if (disc < 0) return;
+    if (disc < 0) return 0;
     const double sq = std::sqrt(disc);
-    out.add(-bq - sq, cause);
-    out.add(-bq + sq, cause);
-    return;
+    out[0] = -bq - sq;
+    out[1] = -bq + sq;
+    return 2;
   }
   const Point d = center - e.origin;
   const double l = norm(d);
-  if (l == 0 || l >= 2 * r) return;
+  if (l == 0 || l >= 2 * r) return 0;
   const Point mid = e.origin + 0.5 * d;
   const double h = std::sqrt(r * r - 0.25 * l * l);
   const Point perp{-d.y / l, d.x / l};
-  out.add(arc_parameter(e, mid + h * perp), cause);
-  out.add(arc_parameter(e, mid - h * perp), cause);
+  out[0] = arc_parameter(e, mid + h * perp);
+  out[1] = arc_parameter(e, mid - h * perp);
+  return 2;
 }
 
 }  // namespace
 
 // The crossings of the element with the circle of radius r around vertex w;
 // each vertex caps two edges, so they are computed once per element.
-void ElementClipper::circle_roots(int w, Roots& roots) {
+inline void ElementClipper::circle_roots(int w, Roots& roots) {
   CircleRoots& c = circles_[static_cast<std::size_t>(w)];
   if (c.stamp != stamp_) {
     c.stamp = stamp_;
-    Roots fresh;
-    roots_with_circle(*e_, ring_.v[w], r_, {Cause::Kind::Vertex, w}, fresh);
-    c.count = fresh.n;
-    for (int k = 0; k < c.count; ++k) c.s[k] = fresh.v[k].s;
+    c.count = circle_parameters(*e_, ring_.v[w], r_, c.s);
   }
-  for (int k = 0; k < c.count; ++k) roots.add(c.s[k], {Cause::Kind::Vertex, w});
+  const Cause cause{Cause::Kind::Vertex, w};
+  for (int k = 0; k < c.count; ++k) roots.add(c.s[k], cause);
 }
 
 // The parts of [lo, hi] on `e` closer than r to edge j, bounded by the
@@ -253,12 +254,45 @@ void ElementClipper::blocked_by_edge(int j, double lo, double hi) {
   if (open) out.push_back(run);
 }
 
-ElementClipper::ElementClipper(const LocalRing& ring, const EdgeTree& tree, double r, const double* arc_bound)
+namespace {
+double bbox_area(const LocalRing& ring) {
+  double x0 = ring.v[0].x, y0 = ring.v[0].y, x1 = x0, y1 = y0;
+  for (const Point& p : ring.v) {
+    x0 = std::min(x0, p.x);
+    y0 = std::min(y0, p.y);
+    x1 = std::max(x1, p.x);
+    y1 = std::max(y1, p.y);
+  }
+  return (x1 - x0) * (y1 - y0);
+}
+}  // namespace
+
+bool uses_covers(const LocalRing& ring, double r) { return r > kCoverFrom * ring.mean_length; }
+
+EdgeGrid clip_grid(const LocalRing& ring, double r) {
+  // With covers the tree took fewer instructions (its nearest-first order
+  // fills the cap with the edges that clip most; docs/notes/convolution.md).
+  if (uses_covers(ring, r)) return EdgeGrid(ring, 0, 0);
+  const std::size_t n = static_cast<std::size_t>(ring.size());
+  // A piece's query disc has radius r + h < 2r, so with cells of 2r it
+  // spans at most 3 x 3 of them. Too few cells for the edges (r large next
+  // to the shape, as on a star with long spikes) and the tree prunes better:
+  // refused before building.
+  const double side = kGridCell * r;
+  if (n < kGridFrom || kGridMinCellsPerEdge * side * side * static_cast<double>(n) > bbox_area(ring)) {
+    return EdgeGrid(ring, 0, 0);
+  }
+  return EdgeGrid(ring, side, kGridCellsPerEdge * n + 4096, kGridMaxFill);
+}
+
+ElementClipper::ElementClipper(const LocalRing& ring, const EdgeTree& tree, double r, const double* arc_bound,
+                               const EdgeGrid* grid)
     : ring_(ring),
       arc_bound_(arc_bound),
       tree_(tree),
+      grid_(grid != nullptr && grid->usable() ? grid : nullptr),
       r_(r),
-      covers_(r > kCoverFrom * ring.mean_length),
+      covers_(uses_covers(ring, r)),
       applied_(static_cast<std::size_t>(ring.size()), 0),
       circles_(static_cast<std::size_t>(ring.size())) {}
 ElementClipper::~ElementClipper() = default;
@@ -403,6 +437,15 @@ void ElementClipper::piece(double lo, double hi, Cause left, Cause right, int de
   if (covers_ && recently_blocked(m, inner > 0 ? inner * inner : -1.0, c)) return;
   near_.clear();
   int rejector = -1;
+  if (grid_ != nullptr && !covers_) {
+    // All edges in reach, uncapped: the grid query costs little more for a
+    // few more edges, and the exact clip by them all is final.
+    if (grid_->near(m, inner, r_ + h, applied_.data(), stamp_, near_)) return;
+    if (free_.size() <= static_cast<std::size_t>(depth)) free_.resize(static_cast<std::size_t>(depth) + 1);
+    clip(lo, hi, left, right, near_, cover, free_[static_cast<std::size_t>(depth)]);
+    for (const FreeInterval& f : free_[static_cast<std::size_t>(depth)]) emit(f);
+    return;
+  }
   EdgeTree::Near q = tree_.near(m, inner, r_ + h, kExactCap, applied_.data(), stamp_, near_, c, &rejector);
   if (q == EdgeTree::Near::Reject) {
     blocked_recently(rejector);
@@ -495,7 +538,7 @@ const std::vector<FreeInterval>& ElementClipper::free_intervals(const Element& e
   if (covers_ && recently_blocked(m, inner2, &cover)) return out_;
   if (!e.arc) {
     if (!covers_) {
-      if (tree_.any_within(m, inner)) return out_;
+      if (grid_ != nullptr ? grid_->any_within(m, inner) : tree_.any_within(m, inner)) return out_;
     } else {
       const int j = tree_.blocker(m, inner, cover);
       if (j >= 0) {

@@ -3,6 +3,7 @@
 #pragma once
 #include <vector>
 
+#include "convolution/edge_grid.hpp"
 #include "convolution/edge_tree.hpp"
 #include "convolution/ring.hpp"
 
@@ -30,7 +31,15 @@ struct Element {
     return {origin.x + radius * (c * dir.x - sn * dir.y), origin.y + radius * (c * dir.y + sn * dir.x)};
   }
   // The largest distance from at(mid) to a point of the piece [lo, hi].
-  [[nodiscard]] double reach(double lo, double hi, Point mid) const;
+  // Inline: every piece needs it.
+  [[nodiscard]] double reach(double lo, double hi, Point mid) const {
+    if (!arc) return 0.5 * (hi - lo);
+    // On a circle the distance grows with the angle up to a half turn, so
+    // the far end of the piece is the farthest point.
+    const double a = norm(at(lo) - mid);
+    const double b = norm(at(hi) - mid);
+    return a > b ? a : b;
+  }
 };
 
 Element edge_element(const LocalRing& ring, int i, double r);
@@ -66,6 +75,13 @@ struct FreeInterval {
   Cause right;
 };
 
+// Whether the clipping at radius r tests covers (see EdgeTree::Cover); when it
+// does not, r spans only a few edges and an EdgeGrid answers its range queries.
+bool uses_covers(const LocalRing& ring, double r);
+// The grid for the clipping and the bridges' touch queries at radius r (not
+// usable when r uses covers or the grid would be too fine).
+EdgeGrid clip_grid(const LocalRing& ring, double r);
+
 struct Blocked;
 struct Root;
 struct Roots;
@@ -74,8 +90,10 @@ struct Roots;
 // one clipper serves every element of the ring without allocating per piece.
 class ElementClipper {
  public:
-  // arc_bound (may be null): arc_bounds() of the ring.
-  ElementClipper(const LocalRing& ring, const EdgeTree& tree, double r, const double* arc_bound = nullptr);
+  // arc_bound (may be null): arc_bounds() of the ring. grid (may be null or
+  // not usable): clip_grid() of the ring at r, used instead of the tree.
+  ElementClipper(const LocalRing& ring, const EdgeTree& tree, double r, const double* arc_bound = nullptr,
+                 const EdgeGrid* grid = nullptr);
   ~ElementClipper();
   ElementClipper(const ElementClipper&) = delete;
   ElementClipper& operator=(const ElementClipper&) = delete;
@@ -99,6 +117,7 @@ class ElementClipper {
   const LocalRing& ring_;
   const double* arc_bound_;
   const EdgeTree& tree_;
+  const EdgeGrid* grid_;  // null unless usable
   double r_;
   const Element* e_ = nullptr;
   bool covers_;  // whether pieces are tested against covers (see EdgeTree::Cover)

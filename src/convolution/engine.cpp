@@ -5,6 +5,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "alphadecomp/bridges.hpp"
 #include "alphadecomp/convolution.hpp"
@@ -155,11 +156,15 @@ int pocket_length(const AlphaBridge& b, int n) { return (b.pocket.last - b.pocke
 // The points where the alpha-circle at x touches the ring: more than two
 // when x is a vertex of the medial axis at clearance exactly r.
 // `near` and `out` are the caller's, so that one bridge after another reuses them.
-void touches(const BoundaryContext& ctx, const conv::EdgeTree& tree, Point x, double r, double tol,
-             std::vector<int>& near, std::vector<Touch>& out) {
+void touches(const BoundaryContext& ctx, const conv::EdgeTree& tree, const conv::EdgeGrid& grid, Point x, double r,
+             double tol, std::vector<int>& near, std::vector<Touch>& out) {
   near.clear();
   out.clear();
-  tree.within(x, r * (1 + kTouchTolerance), static_cast<std::size_t>(ctx.ring.size()), near);
+  if (grid.usable()) {
+    grid.within(x, r * (1 + kTouchTolerance), near);
+  } else {
+    tree.within(x, r * (1 + kTouchTolerance), static_cast<std::size_t>(ctx.ring.size()), near);
+  }
   for (const int j : near) {
     const Touch t = cause_touch(ctx.ring, {Cause::Kind::Edge, j}, x);
     if (t.source.kind == Source::Kind::Vertex) {
@@ -181,7 +186,8 @@ void touches(const BoundaryContext& ctx, const conv::EdgeTree& tree, Point x, do
 // one whose pocket holds all the others (the bridge that persists as alpha
 // grows past the vertex).
 std::vector<AlphaBridge> resolve_vertices(const BoundaryContext& ctx, const conv::EdgeTree& tree,
-                                          std::vector<AlphaBridge> found, double r, double tol) {
+                                          const conv::EdgeGrid& grid, std::vector<AlphaBridge> found, double r,
+                                          double tol) {
   std::vector<AlphaBridge> out;
   std::vector<Point> resolved;
   const int n = ctx.ring.size();
@@ -190,7 +196,7 @@ std::vector<AlphaBridge> resolve_vertices(const BoundaryContext& ctx, const conv
   for (const AlphaBridge& b : found) {
     if (std::any_of(resolved.begin(), resolved.end(), [&](Point c) { return close(c, b.center, tol); })) continue;
     const Point x = b.center - ctx.origin;
-    touches(ctx, tree, x, r, tol, near, t);
+    touches(ctx, tree, grid, x, r, tol, near, t);
     if (t.size() <= 2) {
       out.push_back(b);
       continue;
@@ -217,6 +223,8 @@ std::vector<AlphaBridge> resolve_vertices(const BoundaryContext& ctx, const conv
 
 namespace {
 
+bool same_bits(const void* a, const void* b, std::size_t bytes) { return std::memcmp(a, b, bytes) == 0; }
+
 // One boundary's share of the work that does not depend on alpha: the ring in
 // local coordinates, its edge tree, its loop sums and (for a hole) its root.
 struct PreparedBoundary {
@@ -233,14 +241,25 @@ struct PreparedBoundary {
   // cost about one alpha and only pay off over several (the results are the
   // same with or without them).
   std::vector<double> arc_bound;
+  // The clip grids of the last few radii (keyed by r, so a hit is the grid a
+  // fresh build would give): a grid costs about a twentieth of an alpha, and
+  // callers often repeat an alpha (the explorer, benchmarks).
+  static constexpr std::size_t kGrids = 2;
+  std::vector<std::pair<double, std::unique_ptr<conv::EdgeGrid>>> grids;
+  const conv::EdgeGrid& grid(double r) {
+    for (const auto& g : grids) {
+      if (same_bits(&g.first, &r, sizeof(double))) return *g.second;
+    }
+    if (grids.size() == kGrids) grids.erase(grids.begin());
+    grids.emplace_back(r, std::make_unique<conv::EdgeGrid>(conv::clip_grid(ring, r)));
+    return *grids.back().second;
+  }
 };
 
 struct Prepared {
   Shape shape;  // the copy it was built from
   std::vector<std::unique_ptr<PreparedBoundary>> boundaries;
 };
-
-bool same_bits(const void* a, const void* b, std::size_t bytes) { return std::memcmp(a, b, bytes) == 0; }
 
 // Bitwise, so that a hit gives exactly what a fresh build would.
 bool same_shape(const Shape& a, const Shape& b) {
@@ -261,7 +280,7 @@ bool same_shape(const Shape& a, const Shape& b) {
 // scales, the explorer's slider, the cross-checks), so each thread keeps the
 // last shape's prepared boundaries. Checking the key costs one pass over the
 // vertices, far less than the trees and the holes' Voronoi diagrams.
-const Prepared& prepared(const Shape& shape) {
+Prepared& prepared(const Shape& shape) {
   thread_local std::unique_ptr<Prepared> last;
   if (last != nullptr && same_shape(last->shape, shape)) {
     for (auto& b : last->boundaries) {
@@ -288,20 +307,22 @@ std::vector<AlphaBridge> convolution_bridges(const Shape& shape, double alpha) {
   const Point origin = shape.mec.center;
   // Centres and tangent points closer than this are the same.
   const double tol = 1e-8 * shape.diameter;
-  const Prepared& prep = prepared(shape);
+  Prepared& prep = prepared(shape);
   std::vector<AlphaBridge> out;
   for (std::size_t k = 0; k < shape.polygon.boundary_count(); ++k) {
-    const PreparedBoundary& pb = *prep.boundaries[k];
+    PreparedBoundary& pb = *prep.boundaries[k];
     if (k > 0 && pb.root.radius < r) continue;  // no alpha-circle fits in this hole
     const LocalRing& ring = pb.ring;
     const BoundaryContext ctx{shape, ring, pb.sums, origin};
-    conv::ElementClipper clipper(ring, pb.tree, r, pb.arc_bound.empty() ? nullptr : pb.arc_bound.data());
+    // At small r the range queries go to a grid built for this r.
+    const conv::EdgeGrid& grid = pb.grid(r);
+    conv::ElementClipper clipper(ring, pb.tree, r, pb.arc_bound.empty() ? nullptr : pb.arc_bound.data(), &grid);
     std::vector<AlphaBridge> raw;
     for (int i = 0; i < ring.size(); ++i) {
       collect_element(ctx, clipper, conv::edge_element(ring, i, r), raw);
       if (ring.convex[i]) collect_element(ctx, clipper, conv::arc_element(ring, i, r), raw);
     }
-    for (AlphaBridge& b : resolve_vertices(ctx, pb.tree, deduplicate(std::move(raw), tol), r, tol)) {
+    for (AlphaBridge& b : resolve_vertices(ctx, pb.tree, grid, deduplicate(std::move(raw), tol), r, tol)) {
       out.push_back(std::move(b));
     }
   }

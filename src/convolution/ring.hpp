@@ -63,4 +63,24 @@ struct LocalRing {
 
 LocalRing make_local_ring(const Polygon& polygon, int k, Point origin);
 
+// An edge with what its distance test needs, so no division is left (shared
+// by the edge tree and the edge grid).
+struct EdgeSegment {
+  Point a, b;
+  Point d;        // b - a
+  double dd;      // |d|^2
+  double inv_dd;  // 1 / |d|^2
+  [[nodiscard]] double distance2(Point p) const {
+    const Point f = p - a;
+    const double t = dot(f, d);
+    if (t <= 0) return dot(f, f);
+    if (t >= dd) {
+      const Point g = p - b;
+      return dot(g, g);
+    }
+    const double c = cross(d, f);
+    return c * c * inv_dd;
+  }
+};
+
 }  // namespace alphadecomp::conv
