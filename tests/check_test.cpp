@@ -212,6 +212,39 @@ TEST(Check, RejectsWrongOrientation) {
   expect_rejected(s, d, "not counter-clockwise");
 }
 
+// Seeded property test of the exact tiling proof: on random stars (many
+// reflex vertices, Steiner cuts) the pipeline's output passes, and every
+// decomposition made by removing one vertex of one component, dropping a
+// component or repeating one is rejected. Clipper no longer decides
+// acceptance, so this guards against the edge count accepting too much.
+TEST(CheckProperty, EveryOneVertexMutationOfARandomStarDecompositionIsRejected) {
+  int mutations = 0;
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Shape s = normalize(random_star(seed, 40, 500, 1000));
+    const FeatureSet f = features(s);
+    const Decomposition d = decompose(s, f);
+    ASSERT_EQ(check(s, f, d), "");
+    ASSERT_GT(d.components.size(), 1u);
+    for (std::size_t ci = 0; ci < d.components.size(); ++ci) {
+      const Ring& outer = d.components[ci].outer;
+      for (std::size_t k = 0; outer.size() > 3 && k < outer.size(); ++k) {
+        Decomposition m = d;
+        m.components[ci].outer.erase(m.components[ci].outer.begin() + static_cast<std::ptrdiff_t>(k));
+        EXPECT_NE(check(s, f, m), "") << "component " << ci << " without vertex " << k;
+        ++mutations;
+      }
+      Decomposition dropped = d;
+      dropped.components.erase(dropped.components.begin() + static_cast<std::ptrdiff_t>(ci));
+      EXPECT_NE(check(s, f, dropped), "") << "without component " << ci;
+      Decomposition twice = d;
+      twice.components.push_back(d.components[ci]);
+      EXPECT_NE(check(s, f, twice), "") << "component " << ci << " twice";
+    }
+  }
+  EXPECT_GT(mutations, 200);
+}
+
 // The whole pipeline on small real polygons: its output passes the checker.
 TEST(CheckData, DecompositionsOfAcd2dPolygonsPass) {
   ALPHADECOMP_REQUIRE_DATA("acd2d");

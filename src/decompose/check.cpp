@@ -364,10 +364,13 @@ i128 twice_area(const IPolygon& g) {
   return a;
 }
 
-// The area identity, exact on the grid, and the exact union leave no room for
-// an overlap, a gap or a piece outside P: with union == P, the areas can only
-// add up when no two components share any area.
-std::string check_tiling(const Context& c, const std::vector<Polygon>& comps, const std::vector<IPolygon>& grids) {
+// Where the components fail to tile P, found with Clipper's union and
+// intersections; called only once the exact edge count below has failed, to
+// say where the fault lies. "" when Clipper sees no fault there: its rounding
+// of crossings at needles one grid step wide can miss a fault as well as
+// invent one (tests/data/regress/pipeline_*checker_false_alarm*), so it never
+// decides acceptance.
+std::string locate_tiling_fault(const Context& c, const std::vector<Polygon>& comps, const std::vector<IPolygon>& grids) {
   i128 sum2 = 0;
   double sum = 0;
   for (std::size_t i = 0; i < comps.size(); ++i) {
@@ -395,20 +398,25 @@ std::string check_tiling(const Context& c, const std::vector<Polygon>& comps, co
   }
   if (net_area(uncovered) > 0) return "no component covers P near " + at(c.user(somewhere(uncovered)));
   if (net_area(clip(cover, p, ClipperLib::ctDifference)) <= 0) return "";
-  // Only now find which component it is.
   for (std::size_t i = 0; i < grids.size(); ++i) {
     const Paths outside = clip(clipper_paths(grids[i]), p, ClipperLib::ctDifference);
     if (net_area(outside) > 0) return "component " + std::to_string(i) + " extends outside P near " + at(c.user(somewhere(outside)));
   }
-  // Every component lies in P, together they cover P, and their exact areas
-  // add up to P's: that is a tiling. What the union showed outside P was the
-  // union's own rounding of crossings at a needle (a one-step neck between a
-  // hole and the outer ring: tests/data/regress/pipeline_union_rounding_at_needle_checker_false_alarm.pipeline).
   return "";
 }
 
 // Every boundary edge of P bounds exactly one component, in P's direction;
 // every cut bounds one on each side; no component has any other edge.
+//
+// This exact count is what proves the tiling. The components' directed edges
+// then add up to P's boundary as a chain (each cut appears once each way and
+// cancels), and winding numbers add with chains, so at every point off the
+// edges the components' winding numbers sum to P's. check_component() has
+// already shown each component weakly simple, outer ring counter-clockwise,
+// holes clockwise, inside it and apart: its winding number is 1 inside it and
+// 0 elsewhere. A sum of such 0/1 functions equal to P's own 0/1 function means
+// no two components overlap, together they cover P, and none reaches outside
+// it; the exact areas add up as a consequence.
 std::string check_edges(const Context& c, const Decomposition& d, const std::vector<IPolygon>& grids) {
   struct Use {
     int count = 0;
@@ -580,8 +588,10 @@ std::string check(const Shape& shape, const FeatureSet& features, const Decompos
   for (std::size_t i = 0; i < d.components.size(); ++i) {
     if (std::string e = check_component(c, d.components[i], i, cut_edges, grids[i]); !e.empty()) return e;
   }
-  if (std::string e = check_tiling(c, d.components, grids); !e.empty()) return e;
-  if (std::string e = check_edges(c, d, grids); !e.empty()) return e;
+  if (std::string e = check_edges(c, d, grids); !e.empty()) {
+    const std::string where = locate_tiling_fault(c, d.components, grids);
+    return where.empty() ? e : where;
+  }
   if (std::string e = check_counts(c, d); !e.empty()) return e;
   return check_minima(c, features, d, options, grids);
 }
