@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -393,8 +394,9 @@ TEST(RobustLimits, NetpbmHeadersPromisingMorePixelsThanTheFileHoldsAreRefused) {
 }
 
 // Every file in tests/data/regress replays a crash or a failed check that the
-// fuzzers or this suite found: through the whole pipeline, where refusing the
-// input with InputError is fine and check() must pass on what is accepted.
+// fuzzers or this suite found: through the whole pipeline with each engine,
+// where refusing the input with InputError is fine and check() must pass on
+// what is accepted.
 void replay(const std::filesystem::path& file) {
   std::vector<Shape> shapes;
   Engine engine = Engine::Medial;
@@ -415,27 +417,43 @@ void replay(const std::filesystem::path& file) {
   } catch (const InputError&) {
     return;
   }
-  Options options;
-  options.features.engine = engine;
-  for (const Shape& shape : shapes) {
-    const Result r = decompose(shape, options);
-    EXPECT_EQ(check(shape, r.features, r.decomposition, options.decompose), "");
+  // The engine the fuzzer used first, then the other: both must agree to pass.
+  for (const Engine e : {engine, engine == Engine::Medial ? Engine::Convolution : Engine::Medial}) {
+    Options options;
+    options.features.engine = e;
+    for (const Shape& shape : shapes) {
+      const Result r = decompose(shape, options);
+      EXPECT_EQ(check(shape, r.features, r.decomposition, options.decompose), "")
+          << (e == Engine::Medial ? "medial" : "convolution") << " engine";
+    }
   }
 }
 
-TEST(RobustRegress, EveryRegressionFileRunsThroughThePipeline) {
+std::vector<std::filesystem::path> regression_files() {
   const auto dir = testing::test_data() / "regress";
   std::vector<std::filesystem::path> files;
   if (std::filesystem::is_directory(dir))
     for (const auto& e : std::filesystem::directory_iterator(dir))
       if (e.is_regular_file() && e.path().filename() != "README.md") files.push_back(e.path());
   std::sort(files.begin(), files.end());
-  if (files.empty()) GTEST_SKIP() << "no regression files in " << dir << " yet";
-  for (const auto& f : files) {
-    SCOPED_TRACE(f.filename().string());
-    replay(f);
-  }
+  return files;
 }
+
+// One named test per regression file: the file's name says what it found.
+class RobustRegress : public ::testing::TestWithParam<std::filesystem::path> {};
+
+TEST_P(RobustRegress, RunsThroughThePipeline) { replay(GetParam()); }
+
+INSTANTIATE_TEST_SUITE_P(File, RobustRegress, ::testing::ValuesIn(regression_files()),
+                         [](const ::testing::TestParamInfo<std::filesystem::path>& info) {
+                           std::string name = info.param.stem().string() + "_" + info.param.extension().string().substr(1);
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });
+
+// Guards the listing above: an empty suite would pass silently.
+TEST(RobustRegressFiles, AreFound) { EXPECT_GE(regression_files().size(), 21u) << testing::test_data() / "regress"; }
 
 }  // namespace
 }  // namespace alphadecomp

@@ -34,13 +34,15 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-json parse_file(const fs::path& p) {
+json parse_text(const std::string& text, const fs::path& p) {
   try {
-    return json::parse(slurp(p));
+    return json::parse(text);
   } catch (const json::exception& e) {
     throw InputError(std::string("invalid JSON: ") + e.what(), p.string());
   }
 }
+
+json parse_file(const fs::path& p) { return parse_text(slurp(p), p); }
 
 std::vector<int> int_row(const json& row, std::size_t n, const std::string& file) {
   if (!row.is_array() || row.size() != n)
@@ -110,7 +112,7 @@ Loaded load_shape_files(const fs::path& dir, const std::string& name, std::vecto
   std::istringstream in(text);
   const PolygonSet polys = read_shape_json(in, sp.string());
   l.normalised = normalize(polys.at(0));
-  const json doc = parse_file(sp);
+  const json doc = parse_text(text, sp);
   for (const json& p : doc.at("points")) l.shape.points.push_back({p.at("x").get<double>(), p.at("y").get<double>()});
   const auto np = static_cast<int>(l.shape.points.size());
   if (!doc.contains("triangles") || !doc["triangles"].is_array()) throw InputError("missing \"triangles\"", sp.string());
