@@ -133,6 +133,61 @@ TEST(ProperDiagonals, RejectsSegmentsOutsideThroughHolesAlongEdgesAndThroughVert
   EXPECT_EQ(proper_diagonals(s, pairs), expected);
 }
 
+// Seeded property test against a brute force written independently of the
+// edge grid (and its early exit): a pair is a proper diagonal exactly when its
+// midpoint lies strictly inside P, no edge not incident to its ends meets the
+// closed segment, and no incident edge runs along it. All pairs of random
+// stars, with and without a hole.
+TEST(ProperDiagonals, MatchBruteForceOnRandomStars) {
+  auto orient = [](Point a, Point b, Point c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); };
+  auto on = [&](Point a, Point b, Point p) {
+    return orient(a, b, p) == 0 && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
+           std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
+  };
+  auto meet = [&](Point a, Point b, Point c, Point d) {
+    const double d1 = orient(c, d, a), d2 = orient(c, d, b), d3 = orient(a, b, c), d4 = orient(a, b, d);
+    if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+    return on(c, d, a) || on(c, d, b) || on(a, b, c) || on(a, b, d);
+  };
+  int proper_count = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    Polygon p = alphadecomp::testing::random_star(seed, 36, 40, 100);
+    if (seed % 2 == 0) p.holes.push_back({{-10, -10}, {-10, 10}, {10, 10}, {10, -10}});
+    const Shape s = normalize(p);
+    std::vector<VertexPair> pairs;
+    std::vector<char> expected;
+    for (std::size_t k = 0; k < s.polygon.boundary_count(); ++k) {
+      for (std::size_t i = 0; i < s.polygon.boundary(k).size(); ++i) {
+        for (std::size_t l = k; l < s.polygon.boundary_count(); ++l) {
+          for (std::size_t j = l == k ? i + 1 : 0; j < s.polygon.boundary(l).size(); ++j) {
+            const VertexRef u{static_cast<int>(k), static_cast<int>(i)}, w{static_cast<int>(l), static_cast<int>(j)};
+            const Point a = s.polygon.boundary(k)[i], b = s.polygon.boundary(l)[j];
+            bool ok = locate(s.polygon, {(a.x + b.x) / 2, (a.y + b.y) / 2}) > 0;
+            for (std::size_t m = 0; ok && m < s.polygon.boundary_count(); ++m) {
+              const Ring& r = s.polygon.boundary(m);
+              for (std::size_t e = 0; ok && e < r.size(); ++e) {
+                const Point c = r[e], d = r[(e + 1) % r.size()];
+                const bool at_a = c == a || d == a, at_b = c == b || d == b;
+                if (!at_a && !at_b) {
+                  ok = !meet(a, b, c, d);
+                } else {
+                  const Point end = at_a ? a : b, far = at_a ? b : a, x = c == end ? d : c;
+                  ok = !(orient(end, far, x) == 0 && (x.x - end.x) * (far.x - end.x) + (x.y - end.y) * (far.y - end.y) > 0);
+                }
+              }
+            }
+            pairs.emplace_back(u, w);
+            expected.push_back(ok ? 1 : 0);
+            proper_count += ok ? 1 : 0;
+          }
+        }
+      }
+    }
+    EXPECT_EQ(proper_diagonals(s, pairs), expected) << "seed " << seed;
+  }
+  EXPECT_GT(proper_count, 100);
+}
+
 TEST(CandidateCuts, DiagonalsOfPTildeThatCrossAPocketAreImproper) {
   // With the notch vertices flagged as pocket vertices (and no minimum), P~ is
   // the square and its CDT diagonal runs straight through the notch.

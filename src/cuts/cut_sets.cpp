@@ -2,6 +2,7 @@
 // conflicts between them.
 #include <algorithm>
 #include <map>
+#include <memory>
 
 #include "alphadecomp/cuts.hpp"
 #include "alphadecomp/errors.hpp"
@@ -57,9 +58,18 @@ CutProblem cut_problem(const Shape& shape, const FeatureSet& features, const std
   for (const Cut& c : kept)
     if (intolerable(c.from) || intolerable(c.to)) problem.diagonals.push_back(c);
   const std::size_t from_cdt = problem.diagonals.size();
+  // Built on the first minimum that needs a repair; most shapes have none.
+  struct Repair {
+    detail::FeatureIndex index;
+    SimplifiedPolygon simplified;
+    detail::ProperDiagonals proper;
+  };
+  std::unique_ptr<Repair> repair;
   for (VertexRef v : problem.intolerable) {
     if (!minimum_cut_sets(shape, v, problem.diagonals).empty()) continue;
-    const std::vector<Cut> repairs = repair_cuts(shape, features, v, kRepairCuts);
+    if (!repair) repair.reset(new Repair{detail::FeatureIndex(features), simplified_polygon(shape, features), detail::ProperDiagonals(shape)});
+    const std::vector<Cut> repairs =
+        detail::repair_cuts(shape, repair->index, repair->simplified, repair->proper, v, kRepairCuts);
     if (!repairs.empty()) ++problem.repaired;
     problem.diagonals.insert(problem.diagonals.end(), repairs.begin(), repairs.end());
   }

@@ -3,9 +3,11 @@
 #pragma once
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <vector>
 
+#include "alphadecomp/cuts.hpp"
 #include "alphadecomp/features.hpp"
 #include "alphadecomp/geometry.hpp"
 #include "decompose/split_exact.hpp"
@@ -72,5 +74,26 @@ class FeatureIndex {
 // make_cut() without its checks, for callers that score many cuts of one
 // feature set (the index is built once).
 Cut scored_cut(const Shape& shape, const FeatureIndex& index, VertexRef s, VertexRef t);
+
+// proper_diagonals() one pair at a time, over one grid of P's edges built
+// once: for callers that test candidates best first and stop at the first
+// that is proper, since the test walks the whole segment through the grid.
+class ProperDiagonals {
+ public:
+  explicit ProperDiagonals(const Shape& shape);
+  ~ProperDiagonals();
+  ProperDiagonals(const ProperDiagonals&) = delete;
+  ProperDiagonals& operator=(const ProperDiagonals&) = delete;
+  [[nodiscard]] bool operator()(VertexRef s, VertexRef t);
+
+ private:
+  struct Grid;
+  const Shape& shape_;
+  std::unique_ptr<Grid> grid_;
+};
+
+// repair_cuts() with what does not depend on v built once by the caller.
+std::vector<Cut> repair_cuts(const Shape& shape, const FeatureIndex& index, const SimplifiedPolygon& simplified,
+                             ProperDiagonals& proper, VertexRef v, int limit);
 
 }  // namespace alphadecomp::detail

@@ -35,9 +35,13 @@ struct Edge {
   IPoint a, b;
 };
 
-class EdgeGrid {
+}  // namespace
+
+namespace detail {
+
+struct ProperDiagonals::Grid {
  public:
-  explicit EdgeGrid(std::vector<Edge> edges) : edges_(std::move(edges)), seen_(edges_.size(), 0) {
+  explicit Grid(std::vector<Edge> edges) : edges_(std::move(edges)), seen_(edges_.size(), 0) {
     i64 x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     if (!edges_.empty()) {
       x0 = x1 = edges_[0].a.x;
@@ -59,30 +63,34 @@ class EdgeGrid {
     ny_ = static_cast<int>(std::floor(static_cast<double>(y1 - y0) / cell_)) + 1;
     cells_.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
     for (std::size_t i = 0; i < edges_.size(); ++i)
-      visit(edges_[i].a, edges_[i].b, [&](std::vector<int>& cell) { cell.push_back(static_cast<int>(i)); });
+      visit(edges_[i].a, edges_[i].b, [&](std::vector<int>& cell) {
+        cell.push_back(static_cast<int>(i));
+        return false;
+      });
   }
 
   // Whether some edge other than those incident to a or b touches segment ab.
   bool touched(const IPoint& a, const IPoint& b) {
     ++stamp_;
-    bool hit = false;
-    visit(a, b, [&](std::vector<int>& cell) {
+    return visit(a, b, [&](std::vector<int>& cell) {
       for (int i : cell) {
-        if (hit || seen_[static_cast<std::size_t>(i)] == stamp_) continue;
+        if (seen_[static_cast<std::size_t>(i)] == stamp_) continue;
         seen_[static_cast<std::size_t>(i)] = stamp_;
         const Edge& e = edges_[static_cast<std::size_t>(i)];
         if (e.a == a || e.b == a || e.a == b || e.b == b) continue;
-        hit = segments_meet(a, b, e.a, e.b);
+        if (segments_meet(a, b, e.a, e.b)) return true;
       }
+      return false;
     });
-    return hit;
   }
 
  private:
   // Every cell the segment passes through, column by column; the row range of
   // each column is padded so that touching a cell border counts for both sides.
+  // Stops, returning true, when f does: most candidates that are not proper
+  // are blocked many times over, and the walk need not go on.
   template <class F>
-  void visit(const IPoint& p, const IPoint& q, F&& f) {
+  bool visit(const IPoint& p, const IPoint& q, F&& f) {
     double ax = (static_cast<double>(p.x) - ox_) / cell_, ay = (static_cast<double>(p.y) - oy_) / cell_;
     double bx = (static_cast<double>(q.x) - ox_) / cell_, by = (static_cast<double>(q.y) - oy_) / cell_;
     if (ax > bx) std::swap(ax, bx), std::swap(ay, by);
@@ -102,8 +110,9 @@ class EdgeGrid {
       const int r0 = clamp_y(static_cast<int>(std::floor(ya - pad)));
       const int r1 = clamp_y(static_cast<int>(std::floor(yb + pad)));
       for (int r = r0; r <= r1; ++r)
-        f(cells_[static_cast<std::size_t>(r) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(c)]);
+        if (f(cells_[static_cast<std::size_t>(r) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(c)])) return true;
     }
+    return false;
   }
   [[nodiscard]] int clamp_x(int c) const { return std::clamp(c, 0, nx_ - 1); }
   [[nodiscard]] int clamp_y(int r) const { return std::clamp(r, 0, ny_ - 1); }
@@ -116,27 +125,34 @@ class EdgeGrid {
   std::vector<std::vector<int>> cells_;
 };
 
-}  // namespace
-
-std::vector<char> proper_diagonals(const Shape& shape, const std::vector<VertexPair>& pairs) {
+ProperDiagonals::ProperDiagonals(const Shape& shape) : shape_(shape) {
   const IPolygon ip = to_grid(shape.grid, shape.polygon);
   std::vector<Edge> edges;
   for (std::size_t k = 0; k < shape.polygon.boundary_count(); ++k) {
     const IRing& r = k == 0 ? ip.outer : ip.holes[k - 1];
     for (std::size_t i = 0; i < r.size(); ++i) edges.push_back({r[i], r[(i + 1) % r.size()]});
   }
-  EdgeGrid grid(std::move(edges));
+  grid_ = std::make_unique<Grid>(std::move(edges));
+}
+
+ProperDiagonals::~ProperDiagonals() = default;
+
+bool ProperDiagonals::operator()(VertexRef s, VertexRef t) {
+  if (s == t) return false;
+  const Corner cs = corner(shape_, s);
+  const Corner ct = corner(shape_, t);
+  // Leaving both endpoints into the interior rules out the incident edges
+  // and the exterior; then no other edge may be touched.
+  if (!cs.inside(ct.apex - cs.apex) || !ct.inside(cs.apex - ct.apex)) return false;
+  return !grid_->touched(cs.apex, ct.apex);
+}
+
+}  // namespace detail
+
+std::vector<char> proper_diagonals(const Shape& shape, const std::vector<VertexPair>& pairs) {
+  detail::ProperDiagonals proper(shape);
   std::vector<char> out(pairs.size(), 0);
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const auto& [s, t] = pairs[i];
-    if (s == t) continue;
-    const detail::Corner cs = detail::corner(shape, s);
-    const detail::Corner ct = detail::corner(shape, t);
-    // Leaving both endpoints into the interior rules out the incident edges
-    // and the exterior; then no other edge may be touched.
-    if (!cs.inside(ct.apex - cs.apex) || !ct.inside(cs.apex - ct.apex)) continue;
-    out[i] = grid.touched(cs.apex, ct.apex) ? 0 : 1;
-  }
+  for (std::size_t i = 0; i < pairs.size(); ++i) out[i] = proper(pairs[i].first, pairs[i].second) ? 1 : 0;
   return out;
 }
 

@@ -11,39 +11,42 @@
 
 namespace alphadecomp {
 
-std::vector<Cut> repair_cuts(const Shape& shape, const FeatureSet& features, VertexRef v, int limit) {
+namespace detail {
+
+std::vector<Cut> repair_cuts(const Shape& shape, const FeatureIndex& index, const SimplifiedPolygon& simplified,
+                             ProperDiagonals& proper, VertexRef v, int limit) {
   std::vector<Cut> out;
-  if (limit <= 0 || !detail::corner(shape, v).reflex()) return out;
-  const SimplifiedPolygon simplified = simplified_polygon(shape, features);
-  std::vector<VertexPair> pairs;
+  if (limit <= 0 || !corner(shape, v).reflex()) return out;
+  // Whether a cut resolves v depends only on its direction, which is cheap;
+  // properness walks the cut through the polygon, so it is asked last, best
+  // score first (ties in canonical order), and only until `limit` are found.
+  std::vector<Cut> resolving;
   for (std::size_t k = 0; k < simplified.rings.size(); ++k) {
     for (int i : simplified.rings[k]) {
       const VertexRef u{static_cast<int>(k), i};
       if (u == v) continue;
-      pairs.emplace_back(std::min(u, v), std::max(u, v));
+      Cut c = scored_cut(shape, index, std::min(u, v), std::max(u, v));
+      if (resolves(shape, v, {c})) resolving.push_back(c);
     }
   }
-  // Whether a cut resolves v depends only on its direction, which is cheap;
-  // properness walks the cut through the polygon, so it is asked last.
-  const detail::FeatureIndex index(features);
-  std::vector<VertexPair> resolving;
-  std::vector<Cut> cuts;
-  for (const VertexPair& pair : pairs) {
-    Cut c = detail::scored_cut(shape, index, pair.first, pair.second);
-    if (!resolves(shape, v, {c})) continue;
-    resolving.push_back(pair);
-    cuts.push_back(c);
-  }
-  const std::vector<char> proper = proper_diagonals(shape, resolving);
-  for (std::size_t i = 0; i < resolving.size(); ++i)
-    if (proper[i]) out.push_back(cuts[i]);
-  // Best score first, ties in canonical order.
-  std::sort(out.begin(), out.end(), [](const Cut& a, const Cut& b) {
+  std::sort(resolving.begin(), resolving.end(), [](const Cut& a, const Cut& b) {
     if (a.score != b.score) return a.score > b.score;
     return std::pair(a.from, a.to) < std::pair(b.from, b.to);
   });
-  if (out.size() > static_cast<std::size_t>(limit)) out.resize(static_cast<std::size_t>(limit));
+  for (const Cut& c : resolving) {
+    if (out.size() == static_cast<std::size_t>(limit)) break;
+    if (proper(c.from, c.to)) out.push_back(c);
+  }
   return out;
+}
+
+}  // namespace detail
+
+std::vector<Cut> repair_cuts(const Shape& shape, const FeatureSet& features, VertexRef v, int limit) {
+  if (limit <= 0 || !detail::corner(shape, v).reflex()) return {};
+  const detail::FeatureIndex index(features);
+  detail::ProperDiagonals proper(shape);
+  return detail::repair_cuts(shape, index, simplified_polygon(shape, features), proper, v, limit);
 }
 
 bool diagonals_cross(const Shape& shape, const Cut& a, const Cut& b) {

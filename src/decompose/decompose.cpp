@@ -2,6 +2,7 @@
 // selection -> Steiner cuts for the minima still reflex -> split into components.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "alphadecomp/cuts.hpp"
 #include "alphadecomp/decompose.hpp"
@@ -53,13 +54,15 @@ void add_fallback(const Shape& shape, const FeatureSet& features, const std::vec
   for (const Cut& c : cuts) obstacles.emplace_back(to_grid(shape.grid, c.a), to_grid(shape.grid, c.b));
   std::vector<Cut> vertex_cuts = cuts;
   vertex_cuts.insert(vertex_cuts.end(), fb.to_vertices.begin(), fb.to_vertices.end());
+  std::optional<detail::ProperDiagonals> proper;  // built for the first minimum that needs it
   for (VertexRef v : minima) {
     const bool by_steiner = std::any_of(fb.steiner.begin(), fb.steiner.end(), [&](const auto& s) { return s.from == v; });
     if (by_steiner || resolves(shape, v, vertex_cuts)) continue;
     const auto c = detail::steiner_cut(shape, features, v, obstacles, vertex_cuts);
     if (!c) {
       // No grid point in the cone (float input): two diagonals of P may still do.
-      const std::vector<Cut> set = detail::vertex_cut_set(shape, features, v, obstacles);
+      if (!proper) proper.emplace(shape);
+      const std::vector<Cut> set = detail::vertex_cut_set(shape, features, v, obstacles, *proper);
       if (set.empty()) {
         ++fb.unresolved;
         fb.failed.push_back(v);

@@ -268,6 +268,12 @@ std::optional<SteinerCut> steiner_cut(const Shape& shape, const FeatureSet& feat
 
 std::vector<Cut> vertex_cut_set(const Shape& shape, const FeatureSet& features, VertexRef v,
                                 const std::vector<Segment>& obstacles) {
+  ProperDiagonals proper(shape);
+  return vertex_cut_set(shape, features, v, obstacles, proper);
+}
+
+std::vector<Cut> vertex_cut_set(const Shape& shape, const FeatureSet& features, VertexRef v,
+                                const std::vector<Segment>& obstacles, ProperDiagonals& proper) {
   if (!corner(shape, v).reflex()) return {};
   std::vector<VertexPair> pairs;
   for (std::size_t k = 0; k < shape.polygon.boundary_count(); ++k)
@@ -277,34 +283,27 @@ std::vector<Cut> vertex_cut_set(const Shape& shape, const FeatureSet& features, 
     }
   const IPoint apex = grid_vertex(shape, v);
   const FeatureIndex index(features);
-  auto usable = [&](const std::vector<VertexPair>& candidates) {
-    const std::vector<char> proper = proper_diagonals(shape, candidates);
-    std::vector<Cut> cuts;
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-      if (!proper[i]) continue;
-      const VertexRef u = candidates[i].first == v ? candidates[i].second : candidates[i].first;
-      if (clear_of(apex, grid_vertex(shape, u), obstacles)) cuts.push_back(scored_cut(shape, index, v, u));
-    }
-    return cuts;
+  auto other = [&](const VertexPair& pair) { return pair.first == v ? pair.second : pair.first; };
+  auto usable = [&](const VertexPair& pair) {
+    return proper(pair.first, pair.second) && clear_of(apex, grid_vertex(shape, other(pair)), obstacles);
   };
   // Fewer cuts win, so when one diagonal alone can resolve v the answer is
-  // the best such diagonal, and only the (few) pairs whose direction resolves
-  // v need the costly properness test. Ties keep the first in pair order, as
-  // minimum_cut_sets() orders single-cut sets by diagonal.
+  // the best such diagonal: the pairs whose direction resolves v are tried
+  // best score first, and the costly properness test stops at the first that
+  // passes. Ties keep the first in pair order, as minimum_cut_sets() orders
+  // single-cut sets by diagonal.
   const Corner c = corner(shape, v);
-  std::vector<VertexPair> alone;
+  std::vector<std::pair<Cut, VertexPair>> alone;
   for (const VertexPair& pair : pairs) {
-    const VertexRef u = pair.first == v ? pair.second : pair.first;
-    if (splits_into_non_reflex(c, {grid_vertex(shape, u) - apex})) alone.push_back(pair);
+    const VertexRef u = other(pair);
+    if (splits_into_non_reflex(c, {grid_vertex(shape, u) - apex})) alone.emplace_back(scored_cut(shape, index, v, u), pair);
   }
-  const std::vector<Cut> singles = usable(alone);
-  if (!singles.empty()) {
-    const Cut* best = &singles.front();
-    for (const Cut& cut : singles)
-      if (cut.score > best->score) best = &cut;
-    return {*best};
-  }
-  const std::vector<Cut> cuts = usable(pairs);
+  std::stable_sort(alone.begin(), alone.end(), [](const auto& x, const auto& y) { return x.first.score > y.first.score; });
+  for (const auto& [cut, pair] : alone)
+    if (usable(pair)) return {cut};
+  std::vector<Cut> cuts;
+  for (const VertexPair& pair : pairs)
+    if (usable(pair)) cuts.push_back(scored_cut(shape, index, v, other(pair)));
   const std::vector<CutSet> sets = minimum_cut_sets(shape, v, cuts);
   const CutSet* best = nullptr;
   double best_score = 0;

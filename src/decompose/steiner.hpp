@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "alphadecomp/decompose.hpp"
+#include "cuts/internal.hpp"
 
 namespace alphadecomp::detail {
 
@@ -41,6 +42,9 @@ std::optional<SteinerCut> steiner_cut(const Shape& shape, const FeatureSet& feat
 // then the highest total Eq. 3 score. Empty when there is none.
 std::vector<Cut> vertex_cut_set(const Shape& shape, const FeatureSet& features, VertexRef v,
                                 const std::vector<Segment>& obstacles);
+// The same, with the properness test of the caller's shape built once.
+std::vector<Cut> vertex_cut_set(const Shape& shape, const FeatureSet& features, VertexRef v,
+                                const std::vector<Segment>& obstacles, ProperDiagonals& proper);
 
 // P with the Steiner points inserted, and where every vertex of P and every
 // Steiner cut's end went.
