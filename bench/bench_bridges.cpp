@@ -4,7 +4,7 @@
 // BM_Voronoi is stock construct_voronoi on the grid input, what medial_axis()
 // used before. BM_MedialBuild is the whole exterior medial axis,
 // BM_MedialQuery one alpha query on a built axis, BM_Convolution one alpha with
-// the convolution engine. Shapes: of the first 200 files by name, those whose
+// the convolution engine, BM_ConvolutionSweep the default alphas on a fresh shape. Shapes: of the first 200 files by name, those whose
 // vertex counts are nearest 250, 500, 1000 and 2000, plus the largest.
 // Skips (exit 0, message on stderr) when the data folder is absent.
 #include <benchmark/benchmark.h>
@@ -119,6 +119,24 @@ void BM_Convolution(benchmark::State& state, const Shape* s, double alpha) {
   state.counters["bridges"] = static_cast<double>(count);
 }
 
+// The convolution engine as features() calls it: a shape it has not seen
+// (its per-shape cache evicted by another shape, untimed), then every alpha
+// sample once, upwards. BM_Convolution repeats one alpha, so the engine's
+// dead radii are those of that very alpha; here each alpha only knows the
+// smaller ones. per_alpha is the sweep's time over its alpha count.
+void BM_ConvolutionSweep(benchmark::State& state, const Shape* s, const std::vector<double>* alphas) {
+  static const Shape other = normalize(Polygon{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {}});
+  for (auto _ : state) {
+    state.PauseTiming();
+    benchmark::DoNotOptimize(convolution_bridges(other, 0.5).size());
+    state.ResumeTiming();
+    for (double a : *alphas) benchmark::DoNotOptimize(convolution_bridges(*s, a).data());
+  }
+  state.counters["vertices"] = static_cast<double>(s->polygon.vertex_count());
+  state.counters["per_alpha"] = benchmark::Counter(static_cast<double>(alphas->size() * state.iterations()),
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 std::filesystem::path data_dir() {
   std::filesystem::path p = ALPHADECOMP_DATA_DIR;
   if (const char* env = std::getenv("ALPHADECOMP_DATA")) p = env;
@@ -159,7 +177,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   static const std::vector<Sample> samples = load_samples(dir);
-  std::vector<double> alphas;
+  static std::vector<double> alphas;
   for (int i = 0; i < 8; ++i) alphas.push_back(0.05 * std::pow(1.0 / 0.05, i / 7.0));
   for (const Sample& s : samples) {
     const std::string tag = s.name + "/n:" + std::to_string(s.shape.polygon.vertex_count());
@@ -167,6 +185,8 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("BM_VoronoiLocalFrame/" + tag).c_str(), BM_VoronoiLocalFrame, &s.shape)
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_MedialBuild/" + tag).c_str(), BM_MedialBuild, &s.shape)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_ConvolutionSweep/" + tag).c_str(), BM_ConvolutionSweep, &s.shape, &alphas)
         ->Unit(benchmark::kMicrosecond);
     for (double a : alphas) {
       char at[32];

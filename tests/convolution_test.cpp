@@ -504,12 +504,6 @@ Shape staircase_bay() {
   return shape_of(ring);
 }
 
-double ring_distance(const conv::LocalRing& ring, Point p) {
-  double best = std::numeric_limits<double>::infinity();
-  for (int j = 0; j < ring.size(); ++j) best = std::min(best, ring.edge_distance(p, j));
-  return best;
-}
-
 bool same_bits(const std::vector<AlphaBridge>& x, const std::vector<AlphaBridge>& y) {
   if (x.size() != y.size()) return false;
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -596,53 +590,6 @@ TEST(ConvolutionGeometry, CoversAndChordScreensAreConservative) {
   EXPECT_GT(clears, 1000);
 }
 
-// An arc bound b says the arc of its vertex is blocked for every r >= b.
-TEST(Convolution, ArcBoundsOnlyDropBlockedArcs) {
-  std::mt19937 rng(1234);
-  std::vector<Shape> shapes{staircase_disc(40), staircase_bay()};
-  for (int t = 0; t < 10; ++t) shapes.push_back(random_star(rng, 20 + 10 * t));
-  int finite = 0;
-  for (const Shape& s : shapes) {
-    const conv::LocalRing ring = conv::make_local_ring(s.polygon, 0, s.mec.center);
-    const conv::EdgeTree tree(ring);
-    const std::vector<double> bound = conv::arc_bounds(ring, tree, s.diameter);
-    ASSERT_EQ(bound.size(), static_cast<std::size_t>(ring.size()));
-    for (int i = 0; i < ring.size(); ++i) {
-      if (!std::isfinite(bound[static_cast<std::size_t>(i)])) continue;
-      ASSERT_TRUE(ring.convex[static_cast<std::size_t>(i)]);
-      ++finite;
-      for (const double scale : {1.0, 1.3, 3.0}) {
-        const double r = scale * bound[static_cast<std::size_t>(i)];
-        const conv::Element e = conv::arc_element(ring, i, r);
-        for (int m = 0; m <= 100; ++m) {
-          EXPECT_LT(ring_distance(ring, e.at(e.length * m / 100)), r) << "vertex " << i << " r " << r;
-        }
-      }
-    }
-  }
-  EXPECT_GT(finite, 100);
-}
-
-// The bounds are built when a shape comes back (the second call); the
-// bridges must not change with them.
-TEST(Convolution, SameBridgesWithAndWithoutArcBounds) {
-  std::mt19937 rng(99);
-  std::vector<Shape> shapes{staircase_disc(60), staircase_bay()};
-  for (int t = 0; t < 8; ++t) shapes.push_back(random_star(rng, 40 + 20 * t));
-  const Shape other = shape_of({{0, 0}, {4, 0}, {4, 4}, {0, 4}});
-  int bridges = 0;
-  for (const Shape& s : shapes) {
-    for (const double alpha : {0.02, 0.05, 0.1, 0.2, 0.5, 1.0}) {
-      static_cast<void>(convolution_bridges(other, alpha));  // a fresh cache for s
-      const auto without = convolution_bridges(s, alpha);
-      const auto with = convolution_bridges(s, alpha);
-      EXPECT_TRUE(same_bits(without, with)) << "alpha " << alpha;
-      bridges += static_cast<int>(with.size());
-    }
-  }
-  EXPECT_GT(bridges, 500);
-}
-
 // The grid's queries against brute force over all edges, on staircases and
 // random stars (long diagonal edges crossing many cells), at cell sizes from
 // a fraction of an edge to most of the shape, with query points on and off
@@ -715,4 +662,155 @@ TEST(ConvolutionGeometry, EdgeGridRefusesTooManyCells) {
   EXPECT_FALSE(conv::EdgeGrid(ring, 0.01, 1000).usable());
   EXPECT_FALSE(conv::EdgeGrid(ring, 0, 1000).usable());
   EXPECT_TRUE(conv::EdgeGrid(ring, 5, 1000).usable());
+}
+
+// ArcReach rules an edge out before the exact clip: it must never rule out
+// an edge closer than r to the arc piece, and (being exact up to its 2e-9
+// margin) it keeps no edge clearly farther. Arcs of every width up to just
+// short of a half turn, slivers included; the distance is sampled by angle,
+// so a sample is within r * step / 2 of the true nearest point.
+TEST(ConvolutionGeometry, ArcReachIsTheArcPiecesNeighbourhood) {
+  std::mt19937 rng(8642);
+  std::uniform_real_distribution<double> unit(0, 1);
+  constexpr int kSamples = 2000;
+  int out = 0;
+  int in = 0;
+  for (int t = 0; t < 4000; ++t) {
+    const double r = 0.5 + 3 * unit(rng);
+    const Point c{4 * unit(rng) - 2, 4 * unit(rng) - 2};
+    const double theta0 = 2 * std::numbers::pi * unit(rng);
+    const double width = t % 5 == 0 ? 1e-6 * unit(rng) : 0.998 * std::numbers::pi * unit(rng);
+    auto on = [&](double theta) { return Point{c.x + r * std::cos(theta), c.y + r * std::sin(theta)}; };
+    const conv::ArcReach reach(c, on(theta0), on(theta0 + width), r);
+    for (int k = 0; k < 10; ++k) {
+      const double rho = 3 * r * unit(rng);
+      const double phi = 2 * std::numbers::pi * unit(rng);
+      const Point a{c.x + rho * std::cos(phi), c.y + rho * std::sin(phi)};
+      const double len = (k % 3 == 0 ? 0.05 : 2.0) * r * unit(rng) + 1e-3;
+      const double psi = 2 * std::numbers::pi * unit(rng);
+      const Point b{a.x + len * std::cos(psi), a.y + len * std::sin(psi)};
+      double sampled = std::numeric_limits<double>::infinity();
+      for (int m = 0; m <= kSamples; ++m) {
+        sampled = std::min(sampled, conv::segment_distance(on(theta0 + width * m / kSamples), a, b));
+      }
+      if (!reach.reaches(a, b)) {
+        ++out;
+        EXPECT_GE(sampled, r) << t << " " << k;
+      } else {
+        ++in;
+        EXPECT_LT(sampled, r * (1 + 1e-8) + 0.5 * r * width / kSamples) << t << " " << k;
+      }
+    }
+  }
+  EXPECT_GT(out, 10000);
+  EXPECT_GT(in, 10000);
+}
+
+// The grid's capped query with a cover (the one the clipping uses where
+// covers are on) against brute force: Reject exactly when some edge is
+// closer than `reject` or covers the piece within the radius; otherwise the
+// edges in reach (not skipped, not cleared), all of them or the cap + 1
+// nearest.
+TEST(ConvolutionGeometry, EdgeGridCappedQueryMatchesBruteForce) {
+  std::mt19937 rng(1357);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<Shape> shapes{staircase_disc(30), staircase_bay()};
+  for (int t = 0; t < 4; ++t) shapes.push_back(random_star(rng, 20 + 30 * t));
+  int rejects = 0;
+  int capped = 0;
+  int complete = 0;
+  for (const Shape& s : shapes) {
+    const conv::LocalRing ring = conv::make_local_ring(s.polygon, 0, s.mec.center);
+    const int n = ring.size();
+    for (const double r : {2 * ring.mean_length, 6 * ring.mean_length}) {
+      const conv::EdgeGrid grid(ring, r, 1u << 20);
+      ASSERT_TRUE(grid.usable());
+      std::vector<int> skip(static_cast<std::size_t>(n), 0);
+      for (int q = 0; q < 300; ++q) {
+        const int i = q % n;
+        if (!ring.convex[static_cast<std::size_t>(i)]) continue;
+        const conv::Element e = conv::arc_element(ring, i, r);
+        const double lo = e.length * unit(rng) * 0.5;
+        const double hi = lo + (e.length - lo) * unit(rng);
+        conv::EdgeTree::Cover cover;
+        conv::cover_piece(e, lo, hi, r, cover);
+        const conv::ArcReach reach(e.origin, e.at(lo), e.at(hi), r);
+        if (q % 2 == 0) cover.reach = &reach;
+        const Point m = e.at(0.5 * (lo + hi));
+        const double h = e.reach(lo, hi, m);
+        const double reject = r - h;
+        for (int j = 0; j < n; ++j) skip[static_cast<std::size_t>(j)] = (j + q) % 4 == 0 ? q + 1 : 0;
+        bool rejected = false;
+        std::vector<std::pair<double, int>> found;
+        for (int j = 0; j < n; ++j) {
+          const Point a = ring.v[static_cast<std::size_t>(j)];
+          const Point b = ring.v[static_cast<std::size_t>(ring.next(j))];
+          const double d2 = ring.edge_distance2(m, j);
+          if (d2 >= (r + h) * (r + h)) continue;
+          if ((reject > 0 && d2 < reject * reject) || cover.by(a, b)) rejected = true;
+          if (skip[static_cast<std::size_t>(j)] != q + 1 && !cover.clears(a, b)) found.emplace_back(d2, j);
+        }
+        std::vector<int> got{-7};  // appends after what is there
+        int rejector = -1;
+        const auto kind = grid.near(m, reject, r + h, 8, skip.data(), q + 1, got, &cover, &rejector);
+        ASSERT_EQ(got.front(), -7);
+        if (rejected) {
+          ASSERT_EQ(kind, conv::EdgeTree::Near::Reject) << q;
+          ASSERT_GE(rejector, 0);
+          const Point a = ring.v[static_cast<std::size_t>(rejector)];
+          const Point b = ring.v[static_cast<std::size_t>(ring.next(rejector))];
+          EXPECT_TRUE((reject > 0 && ring.edge_distance2(m, rejector) < reject * reject) || cover.by(a, b));
+          ++rejects;
+          continue;
+        }
+        std::sort(found.begin(), found.end());
+        if (found.size() > 8) {
+          ASSERT_EQ(kind, conv::EdgeTree::Near::Capped) << q;
+          found.resize(9);
+          ++capped;
+        } else {
+          ASSERT_EQ(kind, conv::EdgeTree::Near::Complete) << q;
+          ++complete;
+        }
+        std::vector<int> want;
+        for (const auto& f : found) want.push_back(f.second);
+        std::sort(want.begin(), want.end());
+        std::vector<int> mine(got.begin() + 1, got.end());
+        std::sort(mine.begin(), mine.end());
+        EXPECT_EQ(mine, want) << q;
+      }
+    }
+  }
+  EXPECT_GT(rejects, 50);
+  EXPECT_GT(capped, 20);
+  EXPECT_GT(complete, 50);
+}
+
+// The dead radii learnt from earlier calls (an element wholly blocked at r
+// is wholly blocked at every larger r) must not change any bridge: alpha
+// swept up, down and repeated on one cached shape against a fresh cache for
+// every call.
+TEST(Convolution, SameBridgesWithAndWithoutDeadRadii) {
+  std::mt19937 rng(2024);
+  std::vector<Shape> shapes{staircase_disc(50), staircase_bay()};
+  for (int t = 0; t < 6; ++t) shapes.push_back(random_star(rng, 40 + 30 * t));
+  const Shape other = shape_of({{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+  const std::vector<double> up{0.01, 0.02, 0.05, 0.05, 0.0500001, 0.077, 0.118, 0.181, 0.277, 0.425, 0.652, 1.0};
+  std::vector<double> sweep = up;
+  sweep.insert(sweep.end(), up.rbegin(), up.rend());
+  int bridges = 0;
+  for (const Shape& s : shapes) {
+    std::vector<std::vector<AlphaBridge>> fresh;
+    for (const double alpha : sweep) {
+      static_cast<void>(convolution_bridges(other, alpha));  // a fresh cache for s
+      fresh.push_back(convolution_bridges(s, alpha));
+    }
+    static_cast<void>(convolution_bridges(other, 0.1));
+    for (std::size_t k = 0; k < sweep.size(); ++k) {
+      const auto cached = convolution_bridges(s, sweep[k]);
+      EXPECT_TRUE(same_bits(cached, fresh[k])) << "alpha " << sweep[k];
+      bridges += static_cast<int>(cached.size());
+    }
+  }
+  EXPECT_GT(bridges, 1000);
 }

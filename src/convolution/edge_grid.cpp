@@ -107,4 +107,36 @@ bool EdgeGrid::near(Point p, double reject, double radius, const int* skip, int 
   return rejected;
 }
 
+EdgeTree::Near EdgeGrid::near(Point p, double reject, double radius, std::size_t cap, const int* skip, int stamp,
+                              std::vector<int>& out, const EdgeTree::Cover* cover, int* rejector) const {
+  const double reject2 = reject > 0 ? reject * reject : -1.0;
+  const double r2 = radius * radius;
+  next_epoch();
+  found_.clear();
+  int by = -1;
+  scan(p, span(p, std::max(radius, reject)), [&](int j, double d2) {
+    if (d2 >= r2 && d2 >= reject2) return false;
+    if (!first_visit(j)) return false;
+    const Segment& e = segments_[static_cast<std::size_t>(j)];
+    if (d2 < reject2 || (cover != nullptr && cover->by(e.a, e.b))) {
+      by = j;
+      return true;
+    }
+    if (skip[j] != stamp && !(cover != nullptr && cover->clears(e.a, e.b))) found_.emplace_back(d2, j);
+    return false;
+  });
+  if (by >= 0) {
+    if (rejector != nullptr) *rejector = by;
+    return EdgeTree::Near::Reject;
+  }
+  const bool capped = found_.size() > cap;
+  if (capped) {
+    // The nearest ones clip most, so the refinement that follows has least left to do.
+    std::nth_element(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(cap), found_.end());
+    found_.resize(cap + 1);
+  }
+  for (const auto& f : found_) out.push_back(f.second);
+  return capped ? EdgeTree::Near::Capped : EdgeTree::Near::Complete;
+}
+
 }  // namespace alphadecomp::conv

@@ -4,8 +4,10 @@
 #pragma once
 #include <cstddef>
 #include <limits>
+#include <utility>
 #include <vector>
 
+#include "convolution/edge_tree.hpp"
 #include "convolution/ring.hpp"
 
 namespace alphadecomp::conv {
@@ -30,6 +32,12 @@ class EdgeGrid {
   // closer than `reject` to p; otherwise appends to `out` every edge closer
   // than `radius` with skip[j] != stamp.
   bool near(Point p, double reject, double radius, const int* skip, int stamp, std::vector<int>& out) const;
+  // EdgeTree::near with a cover and a cap: the same answers, except that a
+  // Capped query returns the cap + 1 nearest edges (the tree returns the
+  // first cap + 1 it meets, near ones first) and that the cover rejects past
+  // the cap too.
+  EdgeTree::Near near(Point p, double reject, double radius, std::size_t cap, const int* skip, int stamp,
+                      std::vector<int>& out, const EdgeTree::Cover* cover, int* rejector) const;
 
  private:
   // The cells a disc of `radius` around p overlaps, clamped to the grid.
@@ -85,6 +93,7 @@ class EdgeGrid {
   std::vector<Segment> segments_;  // by edge
   // Per-query stamps: a grid serves one thread (it lives in the per-call clipper state).
   mutable std::vector<unsigned> seen_;
+  mutable std::vector<std::pair<double, int>> found_;  // near()'s candidates with their distances
   mutable unsigned epoch_ = 0;
 };
 

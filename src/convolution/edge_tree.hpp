@@ -31,6 +31,8 @@ class EdgeTree {
     // block it and are not collected. Off when clear2 < 0.
     Point chord0, chord1;
     double clear2 = -1;
+    // For an arc piece, its exact r-neighbourhood instead (null: none).
+    const ArcReach* reach = nullptr;
     [[nodiscard]] bool by(Point a, Point b) const {
       if (count == 0) return false;
       for (int k = count - 1; k >= 0; --k)
@@ -38,6 +40,7 @@ class EdgeTree {
       return true;
     }
     [[nodiscard]] bool clears(Point a, Point b) const {
+      if (reach != nullptr) return !reach->reaches(a, b);
       return clear2 >= 0 && segments_distance2(chord0, chord1, a, b) >= clear2;
     }
   };
@@ -51,7 +54,7 @@ class EdgeTree {
   // those with skip[j] == stamp, in `out`: Complete with all of them, or
   // Capped with more than `cap` of them.
   // With `cover`, an edge covering it (see Cover) and found before the cap
-  // rejects too, and edges that the cover's chord clears are not collected;
+  // rejects too, and edges that the cover clears (see Cover::clears) are not collected;
   // `rejector` receives the edge that rejected.
   Near near(Point p, double reject, double radius, std::size_t cap, const int* skip, int stamp,
             std::vector<int>& out, const Cover* cover = nullptr, int* rejector = nullptr) const;

@@ -88,8 +88,6 @@ constexpr double kCoverMargin = 1e-9;
 // several edges (on pixel staircases they cost more than they save below
 // four mean edge lengths).
 constexpr double kCoverFrom = 4;
-// The arc bounds are searched on this many half-octave steps below D/2.
-constexpr int kBoundSteps = 12;
 // Only pieces of arcs this close to their chord (relative to r) are
 // screened by the chord's distance to an edge before the exact clip.
 constexpr double kFilterSag = 0.05;
@@ -102,6 +100,10 @@ constexpr std::size_t kGridCellsPerEdge = 16;
 constexpr std::size_t kGridFrom = 64;
 constexpr double kGridMinCellsPerEdge = 0.25;
 constexpr double kGridMaxFill = 16;
+// The grid serves radii up to this many mean edge lengths, with cells of
+// kGridCoverCell r where covers are on.
+constexpr double kGridTo = 16;
+constexpr double kGridCoverCell = 1.0;
 
 struct Root {
   double s;
@@ -270,25 +272,26 @@ double bbox_area(const LocalRing& ring) {
 bool uses_covers(const LocalRing& ring, double r) { return r > kCoverFrom * ring.mean_length; }
 
 EdgeGrid clip_grid(const LocalRing& ring, double r) {
-  // With covers the tree took fewer instructions (its nearest-first order
-  // fills the cap with the edges that clip most; docs/notes/convolution.md).
-  if (uses_covers(ring, r)) return EdgeGrid(ring, 0, 0);
+  // Far above a few edges the tree prunes better: a query disc holds many
+  // edges and the tree's nearest-first order finds the ones that clip most.
+  if (r > kGridTo * ring.mean_length) return EdgeGrid(ring, 0, 0);
   const std::size_t n = static_cast<std::size_t>(ring.size());
   // A piece's query disc has radius r + h < 2r, so with cells of 2r it
-  // spans at most 3 x 3 of them. Too few cells for the edges (r large next
-  // to the shape, as on a star with long spikes) and the tree prunes better:
-  // refused before building.
-  const double side = kGridCell * r;
+  // spans at most 3 x 3 of them; with covers the capped queries want fewer
+  // edges per cell. Too few cells for the edges (r large next to the shape,
+  // as on a star with long spikes) and the tree prunes better: refused
+  // before building.
+  const double side = (uses_covers(ring, r) ? kGridCoverCell : kGridCell) * r;
   if (n < kGridFrom || kGridMinCellsPerEdge * side * side * static_cast<double>(n) > bbox_area(ring)) {
     return EdgeGrid(ring, 0, 0);
   }
   return EdgeGrid(ring, side, kGridCellsPerEdge * n + 4096, kGridMaxFill);
 }
 
-ElementClipper::ElementClipper(const LocalRing& ring, const EdgeTree& tree, double r, const double* arc_bound,
-                               const EdgeGrid* grid)
+ElementClipper::ElementClipper(const LocalRing& ring, const EdgeTree& tree, double r, const EdgeGrid* grid,
+                               double* dead)
     : ring_(ring),
-      arc_bound_(arc_bound),
+      dead_(dead),
       tree_(tree),
       grid_(grid != nullptr && grid->usable() ? grid : nullptr),
       r_(r),
@@ -302,10 +305,15 @@ ElementClipper::~ElementClipper() = default;
 void ElementClipper::clip(double lo, double hi, Cause left, Cause right, const std::vector<int>& near,
                           const EdgeTree::Cover& cover, std::vector<FreeInterval>& free) {
   blocked_.clear();
+  // The exact clip costs several square roots; a third of the edges in
+  // reach of an arc piece's bounding disc are farther than r from the piece.
+  const bool arc = e_->arc;
+  const ArcReach reach_test = arc ? ArcReach(e_->origin, e_->at(lo), e_->at(hi), r_) : ArcReach();
   for (const int j : near) {
     if (j == skip_[0] || j == skip_[1] || j == skip_[2]) continue;
-    // The exact clip costs several square roots and would find nothing.
-    if (cover.clears(ring_.v[j], ring_.v[ring_.next(j)])) continue;
+    const Point a = ring_.v[j];
+    const Point b = ring_.v[ring_.next(j)];
+    if (arc ? !reach_test.reaches(a, b) : cover.clears(a, b)) continue;
     blocked_by_edge(j, lo, hi);
   }
   std::sort(blocked_.begin(), blocked_.end(), [](const Blocked& x, const Blocked& y) { return x.s0 < y.s0; });
@@ -371,34 +379,6 @@ bool ElementClipper::cover_of(double lo, double hi, EdgeTree::Cover& cover) cons
   return covers_ && cover_piece(*e_, lo, hi, r_, cover);
 }
 
-std::vector<double> arc_bounds(const LocalRing& ring, const EdgeTree& tree, double diameter) {
-  const int n = ring.size();
-  std::vector<double> out(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
-  // Radii D/2 * 2^(-k/2), k = 0 .. kBoundSteps: alpha from 1 down to 1/64.
-  auto radius = [&](int k) { return 0.5 * diameter * std::exp2(-0.5 * k); };
-  auto covered = [&](int i, int k) {
-    const double r = radius(k);
-    const Element e = arc_element(ring, i, r);
-    EdgeTree::Cover cover;
-    return e.length > 0 && cover_piece(e, 0, e.length, r, cover) && tree.blocker(e.origin, 0, cover) >= 0;
-  };
-  for (int i = 0; i < n; ++i) {
-    if (!ring.convex[i] || n <= 2 * kLocal + 1) continue;
-    if (!covered(i, 0)) continue;
-    // Bisection for the smallest covered radius on the grid: covered at hi
-    // (found), taken as not covered at lo. Any covered radius is a valid
-    // bound, so a grid that is not monotone only loosens it.
-    int hi = 0;
-    int lo = kBoundSteps + 1;
-    while (lo - hi > 1) {
-      const int mid = (lo + hi) / 2;
-      if (covered(i, mid)) hi = mid; else lo = mid;
-    }
-    out[static_cast<std::size_t>(i)] = radius(hi);
-  }
-  return out;
-}
-
 bool ElementClipper::recently_blocked(Point m, double inner2, const EdgeTree::Cover* cover) {
   for (int k = 0; k < kRecent && recent_[k] >= 0; ++k) {
     const int j = recent_[k];
@@ -432,6 +412,12 @@ void ElementClipper::piece(double lo, double hi, Cause left, Cause right, int de
   // cover is sharper; the edge that last gave one is tried before the tree.
   EdgeTree::Cover cover;
   cover_of(lo, hi, cover);
+  // The queries collect only the edges that reach an arc piece.
+  ArcReach reach;
+  if (covers_ && e.arc) {
+    reach = ArcReach(e.origin, cover.pts[0], cover.pts[1], r_);
+    cover.reach = &reach;
+  }
   const EdgeTree::Cover* c = covers_ ? &cover : nullptr;
   const double inner = r_ - h;
   if (covers_ && recently_blocked(m, inner > 0 ? inner * inner : -1.0, c)) return;
@@ -446,7 +432,9 @@ void ElementClipper::piece(double lo, double hi, Cause left, Cause right, int de
     for (const FreeInterval& f : free_[static_cast<std::size_t>(depth)]) emit(f);
     return;
   }
-  EdgeTree::Near q = tree_.near(m, inner, r_ + h, kExactCap, applied_.data(), stamp_, near_, c, &rejector);
+  EdgeTree::Near q = grid_ != nullptr
+                         ? grid_->near(m, inner, r_ + h, kExactCap, applied_.data(), stamp_, near_, c, &rejector)
+                         : tree_.near(m, inner, r_ + h, kExactCap, applied_.data(), stamp_, near_, c, &rejector);
   if (q == EdgeTree::Near::Reject) {
     blocked_recently(rejector);
     return;
@@ -486,6 +474,17 @@ void ElementClipper::piece(double lo, double hi, Cause left, Cause right, int de
 }
 
 const std::vector<FreeInterval>& ElementClipper::free_intervals(const Element& e) {
+  double* dead = dead_ != nullptr ? dead_ + 2 * e.index + (e.arc ? 1 : 0) : nullptr;
+  if (dead != nullptr && dead_at(*dead, r_)) {
+    out_.clear();
+    return out_;
+  }
+  clip_element(e);
+  if (dead != nullptr && out_.empty() && r_ < *dead) *dead = r_;
+  return out_;
+}
+
+void ElementClipper::clip_element(const Element& e) {
   e_ = &e;
   out_.clear();
   const int i = e.index;
@@ -501,9 +500,7 @@ const std::vector<FreeInterval>& ElementClipper::free_intervals(const Element& e
     skip_[1] = ring_.convex[i] ? ring_.prev(i) : -1;
     skip_[2] = ring_.convex[ring_.next(i)] ? ring_.next(i) : -1;
   }
-  if (!(e.length > 0)) return out_;
-  // Blocked at a smaller radius by a margin, so blocked here too.
-  if (e.arc && arc_bound_ != nullptr && r_ >= arc_bound_[i]) return out_;
+  if (!(e.length > 0)) return;
   ++stamp_;
   const int n = ring_.size();
   const Point m = e.at(0.5 * e.length);
@@ -526,7 +523,7 @@ const std::vector<FreeInterval>& ElementClipper::free_intervals(const Element& e
     // The skipped edges neither block nor reject.
     if (j == skip_[0] || j == skip_[1] || j == skip_[2]) continue;
     const double d2 = ring_.edge_distance2(m, j);
-    if (d2 < inner2) return out_;
+    if (d2 < inner2) return;
     // Edges out of reach of the element cannot block it.
     if (d2 < reach2) near_.push_back(j);
   }
@@ -535,15 +532,15 @@ const std::vector<FreeInterval>& ElementClipper::free_intervals(const Element& e
   // held by one edge, and a failed search costs more than its clip.
   EdgeTree::Cover cover;
   cover_of(0, e.length, cover);
-  if (covers_ && recently_blocked(m, inner2, &cover)) return out_;
+  if (covers_ && recently_blocked(m, inner2, &cover)) return;
   if (!e.arc) {
     if (!covers_) {
-      if (grid_ != nullptr ? grid_->any_within(m, inner) : tree_.any_within(m, inner)) return out_;
+      if (grid_ != nullptr ? grid_->any_within(m, inner) : tree_.any_within(m, inner)) return;
     } else {
       const int j = tree_.blocker(m, inner, cover);
       if (j >= 0) {
         blocked_recently(j);
-        return out_;
+        return;
       }
     }
   }
@@ -554,13 +551,12 @@ const std::vector<FreeInterval>& ElementClipper::free_intervals(const Element& e
   clip(0, e.length, {}, {}, near_, cover, free_[0]);
   if (n <= 2 * kLocal + 1) {
     for (const FreeInterval& f : free_[0]) emit(f);
-    return out_;
+    return;
   }
   for (std::size_t k = 0; k < free_[0].size(); ++k) {
     const FreeInterval f = free_[0][k];
     piece(f.s0, f.s1, f.left, f.right, 1);
   }
-  return out_;
 }
 
 }  // namespace alphadecomp::conv

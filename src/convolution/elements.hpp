@@ -51,13 +51,11 @@ Element arc_element(const LocalRing& ring, int i, double r);
 // 120 degrees, where that point runs off; covers are only an early out.
 bool cover_piece(const Element& e, double lo, double hi, double r, EdgeTree::Cover& cover);
 
-// Per convex vertex, a radius from which on its whole arc lies in the
-// r-neighbourhood of P (infinity if none was found; alpha-independent). The
-// free part of an arc only shrinks as r grows: the discs tangent at the
-// vertex with centres on one ray are nested. So an arc that one edge's
-// stadium covers (with margin) at some radius is blocked at every larger
-// one, by at least that margin, and needs no clipping there.
-std::vector<double> arc_bounds(const LocalRing& ring, const EdgeTree& tree, double diameter);
+// An element found wholly blocked at radius `dead` is wholly blocked at r
+// too: the same radius, or a larger one by more than any rounding could blur
+// (the discs tangent at a point of P with centres on one ray are nested, so
+// an element's free part only shrinks as r grows).
+inline bool dead_at(double dead, double r) { return r == dead || r >= dead * (1 + 1e-6); }
 
 // What bounds a free interval: nothing (the element's own end), or the
 // r-neighbourhood of an edge interior or of a vertex, which is the other
@@ -75,11 +73,11 @@ struct FreeInterval {
   Cause right;
 };
 
-// Whether the clipping at radius r tests covers (see EdgeTree::Cover); when it
-// does not, r spans only a few edges and an EdgeGrid answers its range queries.
+// Whether the clipping at radius r tests covers (see EdgeTree::Cover).
 bool uses_covers(const LocalRing& ring, double r);
-// The grid for the clipping and the bridges' touch queries at radius r (not
-// usable when r uses covers or the grid would be too fine).
+// The grid for the clipping and the bridges' touch queries at radius r, where
+// r spans at most a few edges (not usable above that, or when the grid
+// would be too fine or too crowded).
 EdgeGrid clip_grid(const LocalRing& ring, double r);
 
 struct Blocked;
@@ -92,8 +90,11 @@ class ElementClipper {
  public:
   // arc_bound (may be null): arc_bounds() of the ring. grid (may be null or
   // not usable): clip_grid() of the ring at r, used instead of the tree.
-  ElementClipper(const LocalRing& ring, const EdgeTree& tree, double r, const double* arc_bound = nullptr,
-                 const EdgeGrid* grid = nullptr);
+  // dead (may be null): per element, 2 per vertex (edge i at 2i, the arc at
+  // vertex i at 2i + 1), the smallest radius at which it was found wholly
+  // blocked (infinity if never); read and lowered by free_intervals.
+  ElementClipper(const LocalRing& ring, const EdgeTree& tree, double r, const EdgeGrid* grid = nullptr,
+                 double* dead = nullptr);
   ~ElementClipper();
   ElementClipper(const ElementClipper&) = delete;
   ElementClipper& operator=(const ElementClipper&) = delete;
@@ -106,6 +107,7 @@ class ElementClipper {
  private:
   void clip(double lo, double hi, Cause left, Cause right, const std::vector<int>& near,
             const EdgeTree::Cover& cover, std::vector<FreeInterval>& free);
+  void clip_element(const Element& e);
   void emit(const FreeInterval& f);
   void circle_roots(int w, Roots& roots);
   void blocked_by_edge(int j, double lo, double hi);
@@ -115,7 +117,7 @@ class ElementClipper {
   void blocked_recently(int j);
 
   const LocalRing& ring_;
-  const double* arc_bound_;
+  double* dead_;
   const EdgeTree& tree_;
   const EdgeGrid* grid_;  // null unless usable
   double r_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -237,10 +238,11 @@ struct PreparedBoundary {
   LocalRing ring;
   conv::EdgeTree tree;
   conv::LoopSums sums;
-  // conv::arc_bounds, built when the shape is asked for a second time: they
-  // cost about one alpha and only pay off over several (the results are the
-  // same with or without them).
-  std::vector<double> arc_bound;
+  // conv::ElementClipper's dead radii: the smallest radius at which each
+  // element was found wholly blocked by an earlier call. Callers sweep alpha
+  // upwards (features() over its scales) or repeat one (the explorer), and
+  // most elements are wholly blocked; each then costs O(1).
+  std::vector<double> dead;
   // The clip grids of the last few radii (keyed by r, so a hit is the grid a
   // fresh build would give): a grid costs about a twentieth of an alpha, and
   // callers often repeat an alpha (the explorer, benchmarks).
@@ -282,12 +284,7 @@ bool same_shape(const Shape& a, const Shape& b) {
 // vertices, far less than the trees and the holes' Voronoi diagrams.
 Prepared& prepared(const Shape& shape) {
   thread_local std::unique_ptr<Prepared> last;
-  if (last != nullptr && same_shape(last->shape, shape)) {
-    for (auto& b : last->boundaries) {
-      if (b->arc_bound.empty()) b->arc_bound = conv::arc_bounds(b->ring, b->tree, shape.diameter);
-    }
-    return *last;
-  }
+  if (last != nullptr && same_shape(last->shape, shape)) return *last;
   last.reset();
   auto p = std::make_unique<Prepared>();
   p->shape = shape;
@@ -316,7 +313,10 @@ std::vector<AlphaBridge> convolution_bridges(const Shape& shape, double alpha) {
     const BoundaryContext ctx{shape, ring, pb.sums, origin};
     // At small r the range queries go to a grid built for this r.
     const conv::EdgeGrid& grid = pb.grid(r);
-    conv::ElementClipper clipper(ring, pb.tree, r, pb.arc_bound.empty() ? nullptr : pb.arc_bound.data(), &grid);
+    if (pb.dead.empty()) {
+      pb.dead.assign(2 * static_cast<std::size_t>(ring.size()), std::numeric_limits<double>::infinity());
+    }
+    conv::ElementClipper clipper(ring, pb.tree, r, &grid, pb.dead.data());
     std::vector<AlphaBridge> raw;
     for (int i = 0; i < ring.size(); ++i) {
       collect_element(ctx, clipper, conv::edge_element(ring, i, r), raw);

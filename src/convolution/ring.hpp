@@ -43,6 +43,52 @@ inline double segments_distance2(Point a, Point b, Point c, Point d) {
 }
 inline double segment_distance(Point p, Point a, Point b) { return std::sqrt(segment_distance2(p, a, b)); }
 
+// The r-neighbourhood of a piece of an arc of radius r around `center`
+// (counterclockwise from p0 to p1, less than a half turn), for ruling out
+// edges before the exact clip: the discs of radius r at its two ends and the
+// sector of radius 2r over its angle (a point whose direction from the centre
+// lies in the piece's angle is nearest to the arc point in that direction;
+// any other is nearest to an end). Widened by a relative 2e-9, so that an
+// edge it rules out is farther than r from the piece by far more than
+// rounding.
+struct ArcReach {
+  Point center;
+  Point p0, p1;  // the piece's ends
+  double end2 = 0;     // squared radius of the end discs
+  double sector2 = 0;  // squared radius of the sector
+  bool wide = true;    // within 1e-3 of a half turn (or unset), where the wedge test is not safe: no test
+  ArcReach() = default;
+  ArcReach(Point c, Point a, Point b, double r)
+      : center(c), p0(a), p1(b), end2(r * r * (1 + 4e-9)), sector2(4 * r * r * (1 + 4e-9)) {
+    const Point w0 = p0 - center;
+    const Point w1 = p1 - center;
+    wide = !(dot(w0, w1) > 0 || cross(w0, w1) > 1e-3 * r * r);
+  }
+  // Whether segment ab may come closer than r to the piece.
+  [[nodiscard]] bool reaches(Point a, Point b) const {
+    if (wide) return true;
+    if (segment_distance2(p0, a, b) < end2 || segment_distance2(p1, a, b) < end2) return true;
+    // The part of ab inside the piece's wedge (the meet of two half-planes,
+    // the angle being less than a half turn), then its distance to the centre.
+    const Point w0 = p0 - center;
+    const Point w1 = p1 - center;
+    const Point fa = a - center;
+    const Point fb = b - center;
+    double t0 = 0;
+    double t1 = 1;
+    const double va[2] = {cross(w0, fa), cross(fa, w1)};
+    const double vb[2] = {cross(w0, fb), cross(fb, w1)};
+    for (int k = 0; k < 2; ++k) {
+      if (va[k] < 0 && vb[k] < 0) return false;
+      if (va[k] < 0) t0 = std::max(t0, va[k] / (va[k] - vb[k]));
+      if (vb[k] < 0) t1 = std::min(t1, va[k] / (va[k] - vb[k]));
+    }
+    if (!(t0 <= t1)) return false;
+    const Point d = b - a;
+    return segment_distance2(center, a + t0 * d, a + t1 * d) < sector2;
+  }
+};
+
 // Boundary `k` shifted by -origin. Coordinates near the origin keep the
 // intersection arithmetic accurate for shapes far from (0, 0).
 struct LocalRing {
