@@ -376,6 +376,23 @@ TEST(RobustLimits, LoadRefusesMoreVerticesThanTheLimit) {
   std::filesystem::remove(path);
 }
 
+// fuzz_wkt found a ring of needles a few units wide and up to 1.9e8 long
+// whose non-zero fill leaves rings touching in detail of one or two grid
+// steps: no nudge opens them, and closing them would need squares far larger
+// than the detail. normalize() refuses it with InputError, at the place.
+TEST(RobustLimits, ContactsFinerThanTheGridAreRefusedWithTheirPlace) {
+  const auto file = testing::test_data() / "regress" / "wkt_needles_finer_than_grid_cannot_separate.wkt";
+  const PolygonSet polygons = load(file.string());
+  ASSERT_EQ(polygons.size(), 1u);
+  try {
+    normalize_all(polygons.front(), {true});
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("boundaries touch near ("), std::string::npos) << e.message();
+    EXPECT_NE(e.message().find("finer than the coordinate grid"), std::string::npos) << e.message();
+  }
+}
+
 // fuzz_image found a 98-byte P5 file whose header promises 8527 x 8527 pixels:
 // decoding padded the raster and tracing it took 12 s. A header that promises
 // more pixels than the file can hold is refused before anything is allocated.

@@ -4,12 +4,13 @@
 #include <polyclipping/clipper.hpp>
 
 #include <algorithm>
-#include <tuple>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
+#include <tuple>
 
 #include "alphadecomp/errors.hpp"
 #include "io/ring_locator.hpp"
@@ -734,6 +735,28 @@ void require_nested(const IPolygon& p) {
         throw GeometryError("a hole left the outer ring while separating contacts", static_cast<int>(k + 1), 0);
 }
 
+// Contacts that neither nudging nor closing with squares of up to 256 grid
+// steps can remove: rings that meet in detail finer than the grid (fuzzing
+// found a ring of needles a few units wide and 1.9e8 long). Closing with
+// larger squares would change P by far more than its own detail, so the
+// input is refused, at the place in its own coordinates.
+InputError unseparable(const Grid& g, const IPolygon& p, const GeometryError& e) {
+  std::string where;
+  if (e.boundary() >= 0 && static_cast<std::size_t>(e.boundary()) <= p.holes.size() && e.vertex() >= 0 &&
+      static_cast<std::size_t>(e.vertex()) < ring_of(p, e.boundary()).size()) {
+    const Point q = from_grid(g, ring_of(p, e.boundary())[static_cast<std::size_t>(e.vertex())]);
+    std::ostringstream at;
+    at.precision(10);
+    at << " near (" << q.x << ", " << q.y << ")";
+    where = at.str();
+  }
+  std::ostringstream step;
+  step.precision(3);
+  step << 1 / g.scale;
+  return InputError("boundaries touch" + where + " in detail finer than the coordinate grid (step " + step.str() +
+                    ") can separate");
+}
+
 Shape make_shape(const Grid& g, Piece piece) {
   IPolygon ip{std::move(piece.outer), std::move(piece.holes)};
   for (i64 half = 1;; half *= 4) {
@@ -743,9 +766,13 @@ Shape make_shape(const Grid& g, Piece piece) {
       require_nested(opened);
       ip = std::move(opened);
       break;
-    } catch (const GeometryError&) {
-      if (half > 256) throw;
-      ip = close_contacts(ip, half);
+    } catch (const GeometryError& e) {
+      if (half > 256) throw unseparable(g, opened, e);
+      try {
+        ip = close_contacts(ip, half);
+      } catch (const GeometryError& closing) {
+        throw unseparable(g, ip, closing);
+      }
     }
   }
   canonical_start(ip.outer);
