@@ -543,7 +543,8 @@ TEST(ConvolutionGeometry, SegmentsDistanceMatchesSampling) {
 }
 
 // The engine drops a piece some edge covers and skips the exact clip by an
-// edge the chord screen clears; both must be conservative.
+// edge the chord screen clears (translated-edge pieces); both must be
+// conservative.
 TEST(ConvolutionGeometry, CoversAndChordScreensAreConservative) {
   std::mt19937 rng(4711);
   std::uniform_real_distribution<double> unit(0, 1);

@@ -26,9 +26,9 @@ class EdgeTree {
     Point pts[3];
     int count = 0;  // 0: no polygon, nothing covers
     double reach2 = 0;
-    // The piece lies within sqrt(clear2) - r of the segment chord0-chord1
-    // (its chord): edges at least sqrt(clear2) from that segment cannot
-    // block it and are not collected. Off when clear2 < 0.
+    // A piece of a translated edge is the segment chord0-chord1: edges at
+    // least sqrt(clear2) from it cannot block it and are not collected. Off
+    // when clear2 < 0 (arc pieces use `reach`).
     Point chord0, chord1;
     double clear2 = -1;
     // For an arc piece, its exact r-neighbourhood instead (null: none).

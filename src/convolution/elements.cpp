@@ -88,9 +88,6 @@ constexpr double kCoverMargin = 1e-9;
 // several edges (on pixel staircases they cost more than they save below
 // four mean edge lengths).
 constexpr double kCoverFrom = 4;
-// Only pieces of arcs this close to their chord (relative to r) are
-// screened by the chord's distance to an edge before the exact clip.
-constexpr double kFilterSag = 0.05;
 // The grid's cell side, relative to r, and its largest number of cells per edge.
 constexpr double kGridCell = 2.0;
 constexpr std::size_t kGridCellsPerEdge = 16;
@@ -348,20 +345,17 @@ bool cover_piece(const Element& e, double lo, double hi, double r, EdgeTree::Cov
   cover.pts[0] = e.at(lo);
   cover.pts[1] = e.at(hi);
   cover.count = 2;
-  // A short piece lies within `sag` of its chord; an edge farther than
-  // r + sag from the chord (by more than rounding) blocks none of it.
+  // A piece of a translated edge is its own chord: an edge farther than r
+  // from it (by more than rounding) blocks none of it. Arc pieces are
+  // screened by their exact reach instead (ArcReach, set by the caller).
   cover.chord0 = cover.pts[0];
   cover.chord1 = cover.pts[1];
-  double sag = 0;
-  if (e.arc) {
-    const Point c = cover.pts[1] - cover.pts[0];
-    const double q = 0.25 * dot(c, c);
-    const double t = r * r - q;
-    sag = t > 0 ? q / (r + std::sqrt(t)) : r;
+  if (!e.arc) {
+    const double clear = r * (1 + kCoverMargin);
+    cover.clear2 = clear * clear;
+    return true;
   }
-  const double clear = (r + sag) * (1 + kCoverMargin);
-  cover.clear2 = sag < kFilterSag * r ? clear * clear : -1.0;
-  if (!e.arc) return true;
+  cover.clear2 = -1;
   const Point u0 = cover.pts[0] - e.origin;
   const Point u1 = cover.pts[1] - e.origin;
   const double c = dot(u0, u1) / (r * r);  // cosine of the piece's angle
