@@ -38,7 +38,7 @@ int per_class() {
 Shape largest(const PolygonSet& polygons) {
   std::vector<Shape> all;
   for (const Polygon& p : polygons) {
-    for (Shape& s : normalize_all(p, {true})) all.push_back(std::move(s));
+    for (Shape& s : normalize_all(p)) all.push_back(std::move(s));
   }
   return *std::max_element(all.begin(), all.end(),
                            [](const Shape& a, const Shape& b) { return area(a.polygon) < area(b.polygon); });

@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 7) return 0;
   std::vector<Shape> shapes;
   try {
-    shapes = normalize_all(fuzz::polygon_from_bytes(data, size), {true});
+    shapes = normalize_all(fuzz::polygon_from_bytes(data, size));
   } catch (const InputError&) {
     return 0;
   }

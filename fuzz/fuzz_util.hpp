@@ -27,7 +27,7 @@ inline void normalize_each(const PolygonSet& polygons) {
   for (const Polygon& p : polygons) {
     if (p.vertex_count() > kMaxNormalizeVertices) continue;
     try {
-      for (const Shape& s : normalize_all(p, {true})) {
+      for (const Shape& s : normalize_all(p)) {
         if (!(s.diameter > 0)) finding("normalize returned a shape with diameter <= 0");
         if (s.polygon.outer.size() < 3) finding("normalize returned an outer ring with < 3 vertices");
       }

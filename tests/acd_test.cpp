@@ -40,7 +40,7 @@ AcdOptions with_tau(double tau) {
 std::optional<Shape> largest_shape(const std::filesystem::path& path) {
   std::optional<Shape> best;
   for (const Polygon& p : load(path.string())) {
-    for (Shape& s : normalize_all(p, {true})) {
+    for (Shape& s : normalize_all(p)) {
       if (!best || area(s.polygon) > area(best->polygon)) best = std::move(s);
     }
   }

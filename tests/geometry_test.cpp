@@ -43,18 +43,17 @@ TEST(Geometry, RemovesRepeatedCollinearVerticesAndSpikes) {
   EXPECT_DOUBLE_EQ(area(s.polygon), 4);
 }
 
-TEST(Geometry, RepairsSelfIntersectionAndKeepsLargestPiece) {
+TEST(Geometry, RepairsSelfIntersectionKeepingEveryLobe) {
   Polygon bowtie;
   bowtie.outer = {{0, 0}, {4, 4}, {4, 0}, {0, 4}};
   const Shape s = normalize(bowtie);
   EXPECT_TRUE(crossing_edges(s.polygon).empty());
-  EXPECT_NEAR(area(s.polygon), 4, 1e-9);
-  EXPECT_EQ(normalize_all(bowtie, {true}).size(), 2u);
+  EXPECT_NEAR(area(s.polygon), 8, 1e-6);  // both triangles, joined where they cross
 
   Polygon two;
   two.outer = {{0, 0}, {1, 0}, {1, 1}, {3, 1}, {3, 4}, {1, 4}, {1, 1}, {0, 1}};  // touching pieces
   const Shape t = normalize(two);
-  EXPECT_NEAR(area(t.polygon), 6, 1e-9);
+  EXPECT_NEAR(area(t.polygon), 7, 1e-6);
   EXPECT_TRUE(crossing_edges(t.polygon).empty());
 }
 

@@ -385,7 +385,7 @@ TEST(RobustLimits, ContactsFinerThanTheGridAreRefusedWithTheirPlace) {
   const PolygonSet polygons = load(file.string());
   ASSERT_EQ(polygons.size(), 1u);
   try {
-    normalize_all(polygons.front(), {true});
+    normalize_all(polygons.front());
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_NE(e.message().find("boundaries touch near ("), std::string::npos) << e.message();
@@ -428,7 +428,7 @@ void replay(const std::filesystem::path& file) {
       polygons = load(file.string());
     }
     for (const Polygon& p : polygons) {
-      auto s = normalize_all(p, {true});
+      auto s = normalize_all(p);
       shapes.insert(shapes.end(), s.begin(), s.end());
     }
   } catch (const InputError&) {

@@ -46,19 +46,32 @@ struct Shape {
   double diameter = 0;  // D = 2 * mec.radius, the unit of alpha and tau
 };
 
-struct NormalizeOptions {
-  // Keep every outer boundary instead of only the one with the largest area.
-  bool keep_all = false;
-};
-
-// Snaps to the grid, repairs self-intersections and self-touching points with
-// Clipper, removes repeated and collinear vertices, orients the outer
-// boundary CCW and holes CW, and puts each ring in canonical order (starting at
-// its lexicographically smallest vertex). Throws InputError for empty input,
-// fewer than 3 distinct vertices, zero area, non-finite coordinates, or a hole
-// outside the outer boundary.
+// Snaps to the grid and puts each ring in canonical order: outer boundary CCW,
+// holes CW, each ring starting at its lexicographically smallest vertex,
+// repeated and collinear vertices removed. An input that is simple already (a
+// sweep tells, in O(n log n)) needs nothing more. Anything else is repaired
+// with Clipper (non-zero fill of the outer ring, holes subtracted); pieces
+// that touch or cross at points become one shape, joined through a neck about
+// a grid step wide at each contact, and rings that touch within a piece are
+// opened the same way. Throws InputError for empty input, fewer than 3
+// distinct vertices, zero area, non-finite coordinates, or a hole outside the
+// outer boundary.
+//
+// normalize_all() returns every piece that is left apart from the others (the
+// lobes of a ring that meet only along a zero-width corridor, an island
+// inside a hole), largest first. normalize() is for inputs that are one
+// piece: it throws InputError, naming where the second piece lies, when there
+// are more. Neither ever drops part of the input.
+std::vector<Shape> normalize_all(const Polygon& input);
 Shape normalize(const Polygon& input);
-std::vector<Shape> normalize_all(const Polygon& input, const NormalizeOptions& options = {});
+
+// normalize_all(), and the wall-clock time it spent, in ms: on the minimum
+// enclosing circles, and on everything else.
+struct NormalizeTiming {
+  double normalize_ms = 0;
+  double mec_ms = 0;
+};
+std::vector<Shape> normalize_all(const Polygon& input, NormalizeTiming& timing);
 
 // Validates without repairing (NaN, too few vertices, ...). Throws InputError.
 void validate_input(const Polygon& input);
@@ -91,8 +104,11 @@ int reflex_vertex_count(const Polygon& p);
 bool is_reflex(const Polygon& p, VertexRef v);
 
 // Pairs of boundary edges of P that intersect other than at a shared endpoint
-// of adjacent edges. Empty means P is (weakly) simple. Edge (k, i) runs from
-// vertex i to i+1 of boundary k. Uses a uniform grid, so it is near-linear.
+// of adjacent edges. Empty means P is simple. Edge (k, i) runs from vertex i
+// to i+1 of boundary k. A plane sweep, exact on the grid and O((n + k) log n):
+// every pair is reported while no two edges cross properly (where rings only
+// touch, all edges through each contact pair up); past the first proper
+// crossing at least that one is.
 struct EdgeRef {
   int boundary = 0;
   int index = 0;

@@ -1,0 +1,330 @@
+// Shamos-Hoey on the integer grid. The sweep line moves through the points in
+// lexicographic (x, then y) order, which turns vertical edges into edges that
+// lean infinitesimally and so needs no special case. The status holds the
+// edges the line crosses, ordered bottom to top; two edges only ever compare
+// while both are active, by the side of the later-starting edge's end points
+// against the earlier edge's line, which is exact and consistent as long as no
+// two edges have crossed to the left of the line. Every pair that becomes
+// adjacent in the status is tested, so the leftmost meeting is always found.
+#include "geometry/sweep.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <set>
+
+#include "geometry/exact.hpp"
+
+namespace alphadecomp::sweep {
+namespace {
+
+using exact::i64;
+using exact::lex_less;
+using exact::orient;
+
+struct Seg {
+  IPoint a, b;    // in ring order: vertex index, then index + 1
+  IPoint lo, hi;  // in sweep order
+  int ring = 0;
+  int index = 0;
+  int ring_size = 0;
+  bool forward = true;  // a == lo
+};
+
+// Consecutive edges of one ring share their common vertex; they are a fault
+// only when the second turns straight back along the first.
+bool folds_back(const Seg& e, const Seg& f) {
+  const Seg* first = &e;
+  const Seg* second = &f;
+  if (!(e.b == f.a)) std::swap(first, second);
+  const IPoint& p = first->a;
+  const IPoint& q = first->b;
+  const IPoint& s = second->b;
+  if (orient(p, q, s) != 0) return false;
+  return (s.x - q.x) * (p.x - q.x) + (s.y - q.y) * (p.y - q.y) > 0;
+}
+
+bool consecutive(const Seg& e, const Seg& f) {
+  if (e.ring != f.ring) return false;
+  const int d = (e.index - f.index + e.ring_size) % e.ring_size;
+  return d == 1 || d == e.ring_size - 1;
+}
+
+bool meet(const Seg& e, const Seg& f) {
+  return consecutive(e, f) ? folds_back(e, f) : exact::segments_meet(e.a, e.b, f.a, f.b);
+}
+
+// Status order: u below v. Both are active, so the later-starting edge's start
+// lies within the other's extent in sweep order.
+struct Below {
+  using is_transparent = void;
+  const std::vector<Seg>* segs;
+
+  // Whether t lies above s, for t starting no earlier than s; edges on one
+  // line (which overlap, a fault reported elsewhere) are ordered by `tie`.
+  static bool under(const Seg& s, const Seg& t, bool tie) {
+    i64 o = orient(s.lo, s.hi, t.lo);
+    if (o == 0) o = orient(s.lo, s.hi, t.hi);
+    return o != 0 ? o > 0 : tie;
+  }
+  bool operator()(int u, int v) const {
+    if (u == v) return false;
+    const Seg& s = (*segs)[static_cast<std::size_t>(u)];
+    const Seg& t = (*segs)[static_cast<std::size_t>(v)];
+    if (!lex_less(t.lo, s.lo)) return under(s, t, u < v);
+    return !under(t, s, v < u);
+  }
+  bool operator()(int u, const IPoint& p) const {
+    const Seg& s = (*segs)[static_cast<std::size_t>(u)];
+    return orient(s.lo, s.hi, p) > 0;
+  }
+  bool operator()(const IPoint& p, int u) const {
+    const Seg& s = (*segs)[static_cast<std::size_t>(u)];
+    return orient(s.lo, s.hi, p) < 0;
+  }
+};
+
+struct Event {
+  IPoint at;
+  int seg;   // or the query's index
+  int kind;  // 0 the edge ends here, 1 it starts here, 2 it has zero length, 3 a query point
+  // The sort order as two words: the point (x, then y; grid coordinates fit
+  // 31 bits), then queries first, ends, starts, zero lengths, by edge.
+  std::uint64_t key = 0;
+  std::uint64_t order = 0;
+  Event(IPoint p, int s, int k)
+      : at(p), seg(s), kind(k),
+        key(static_cast<std::uint64_t>(p.x + (std::int64_t{1} << 31)) << 32 |
+            static_cast<std::uint64_t>(p.y + (std::int64_t{1} << 31))),
+        order(static_cast<std::uint64_t>((k + 1) % 4) << 32 | static_cast<std::uint32_t>(s)) {}
+};
+
+class Sweep {
+ public:
+  explicit Sweep(const Rings& rings, const std::vector<IPoint>& queries = {}) : status_(Below{&segs_}) {
+    std::size_t n = 0;
+    for (const IRing* r : rings) n += r->size();
+    segs_.reserve(n);
+    events_.reserve(2 * n + queries.size());
+    for (std::size_t i = 0; i < queries.size(); ++i) events_.push_back({queries[i], static_cast<int>(i), 3});
+    for (std::size_t k = 0; k < rings.size(); ++k) {
+      const IRing& r = *rings[k];
+      const int m = static_cast<int>(r.size());
+      for (int i = 0; i < m; ++i) {
+        Seg s;
+        s.a = r[static_cast<std::size_t>(i)];
+        s.b = r[static_cast<std::size_t>(i + 1 == m ? 0 : i + 1)];
+        s.forward = !lex_less(s.b, s.a);
+        s.lo = s.forward ? s.a : s.b;
+        s.hi = s.forward ? s.b : s.a;
+        s.ring = static_cast<int>(k);
+        s.index = i;
+        s.ring_size = m;
+        const int id = static_cast<int>(segs_.size());
+        segs_.push_back(s);
+        if (s.lo == s.hi) {
+          events_.push_back({s.lo, id, 2});
+        } else {
+          events_.push_back({s.lo, id, 1});
+          events_.push_back({s.hi, id, 0});
+        }
+      }
+    }
+    std::sort(events_.begin(), events_.end(),
+              [](const Event& x, const Event& y) { return x.key < y.key || (x.key == y.key && x.order < y.order); });
+    where_.resize(segs_.size(), status_.end());
+  }
+
+  const std::vector<Seg>& segs() const { return segs_; }
+
+  // Runs the sweep. `found(u, v)` is called for pairs of edges that meet and
+  // returns false to stop; with `every_pair`, all edges through each event
+  // point are paired up as well. `after(p)` runs once the edges starting at p
+  // are in the status, and returns false to stop. `query(i, below)` tells for
+  // query point i the edge directly below it, -1 for none, or -2 when the
+  // point lies on an edge.
+  template <class Found, class After, class Query>
+  void run(bool every_pair, Found&& found, After&& after, Query&& query) {
+    auto test = [&](int u, int v) {
+      return !meet(segs_[static_cast<std::size_t>(u)], segs_[static_cast<std::size_t>(v)]) || found(u, v);
+    };
+    std::vector<int> through;
+    for (std::size_t e = 0; e < events_.size();) {
+      const IPoint p = events_[e].at;
+      std::size_t end = e;
+      bool vertex = false;
+      while (end < events_.size() && events_[end].at == p) vertex |= events_[end++].kind != 3;
+      for (std::size_t i = e; i < end && events_[i].kind == 3; ++i) {
+        const auto it = status_.lower_bound(p);
+        int below = -2;
+        if (!vertex && (it == status_.end() || orient(segs_[static_cast<std::size_t>(*it)].lo,
+                                                      segs_[static_cast<std::size_t>(*it)].hi, p) != 0))
+          below = it == status_.begin() ? -1 : *std::prev(it);
+        query(events_[i].seg, below);
+      }
+      if (every_pair) {
+        through.clear();
+        for (auto it = status_.lower_bound(p); it != status_.end(); ++it) {
+          const Seg& s = segs_[static_cast<std::size_t>(*it)];
+          if (orient(s.lo, s.hi, p) != 0) break;
+          through.push_back(*it);
+        }
+        for (std::size_t i = e; i < end; ++i)
+          if (events_[i].kind == 1 || events_[i].kind == 2) through.push_back(events_[i].seg);
+        for (std::size_t i = 0; i < through.size(); ++i)
+          for (std::size_t j = i + 1; j < through.size(); ++j)
+            if (!test(through[i], through[j])) return;
+      }
+      for (std::size_t i = e; i < end; ++i) {
+        const Event& ev = events_[i];
+        if (ev.kind != 0) continue;
+        const auto it = where_[static_cast<std::size_t>(ev.seg)];
+        const auto next = std::next(it);
+        const bool has_prev = it != status_.begin();
+        const auto prev = has_prev ? std::prev(it) : status_.end();
+        status_.erase(it);
+        if (has_prev && next != status_.end() && !test(*prev, *next)) return;
+      }
+      for (std::size_t i = e; i < end; ++i) {
+        const Event& ev = events_[i];
+        if (ev.kind != 1) continue;
+        const auto it = status_.insert(ev.seg).first;
+        where_[static_cast<std::size_t>(ev.seg)] = it;
+        if (it != status_.begin() && !test(*std::prev(it), ev.seg)) return;
+        if (const auto next = std::next(it); next != status_.end() && !test(ev.seg, *next)) return;
+      }
+      if (!after(p)) return;
+      e = end;
+    }
+  }
+
+  // The edge directly below the lower of two edges in the status, or -1.
+  int below(int u, int v) const {
+    const auto lower = Below{&segs_}(u, v) ? where_[static_cast<std::size_t>(u)] : where_[static_cast<std::size_t>(v)];
+    return lower == status_.begin() ? -1 : *std::prev(lower);
+  }
+
+ private:
+  std::vector<Seg> segs_;
+  std::vector<Event> events_;
+  std::set<int, Below> status_;
+  std::vector<std::set<int, Below>::const_iterator> where_;
+};
+
+EdgeRef ref(const Seg& s) { return {s.ring, s.index}; }
+
+bool ref_less(const EdgeRef& a, const EdgeRef& b) {
+  return a.boundary < b.boundary || (a.boundary == b.boundary && a.index < b.index);
+}
+
+}  // namespace
+
+Rings rings_of(const IPolygon& p) {
+  Rings r{&p.outer};
+  for (const IRing& h : p.holes) r.push_back(&h);
+  return r;
+}
+
+std::vector<std::pair<EdgeRef, EdgeRef>> meeting_edges(const Rings& rings, std::size_t max_report) {
+  using Pair = std::pair<EdgeRef, EdgeRef>;
+  auto less = [](const Pair& x, const Pair& y) {
+    return ref_less(x.first, y.first) || (!ref_less(y.first, x.first) && ref_less(x.second, y.second));
+  };
+  auto same = [&](const Pair& x, const Pair& y) { return !less(x, y) && !less(y, x); };
+  // A pair can be found twice (as neighbours and at a shared point).
+  auto unique = [&](std::vector<Pair>& v) {
+    std::sort(v.begin(), v.end(), less);
+    v.erase(std::unique(v.begin(), v.end(), same), v.end());
+  };
+  std::vector<Pair> out;
+  if (max_report == 0) return out;
+  Sweep sweep(rings);
+  const auto& segs = sweep.segs();
+  sweep.run(
+      true,
+      [&](int u, int v) {
+        EdgeRef r1 = ref(segs[static_cast<std::size_t>(u)]), r2 = ref(segs[static_cast<std::size_t>(v)]);
+        if (ref_less(r2, r1)) std::swap(r1, r2);
+        out.emplace_back(r1, r2);
+        return true;
+      },
+      [&](const IPoint&) {
+        if (out.size() < 2 * max_report) return true;
+        unique(out);
+        return out.size() < max_report;
+      },
+      [](int, int) {});
+  unique(out);
+  if (out.size() > max_report) out.resize(max_report);
+  return out;
+}
+
+bool is_simple_and_nested(const IPolygon& p) {
+  const Rings rings = rings_of(p);
+  std::vector<bool> ccw(rings.size());
+  // Each hole's first vertex in sweep order, where both its edges start, as
+  // the ids of those two edges (ids count the edges ring by ring).
+  struct Start {
+    IPoint at;
+    int from, into;
+  };
+  std::vector<Start> starts;
+  int base = 0;
+  for (std::size_t k = 0; k < rings.size(); ++k) {
+    const IRing& r = *rings[k];
+    const int m = static_cast<int>(r.size());
+    if (m < 3) return false;
+    const auto a = exact::twice_area(r);
+    if (a == 0) return false;
+    ccw[k] = a > 0;
+    const int i = static_cast<int>(std::min_element(r.begin(), r.end(), lex_less) - r.begin());
+    if (k > 0) starts.push_back({r[static_cast<std::size_t>(i)], base + i, base + (i + m - 1) % m});
+    base += m;
+  }
+  std::sort(starts.begin(), starts.end(), [](const Start& x, const Start& y) {
+    return lex_less(x.at, y.at) || (x.at == y.at && x.from < y.from);
+  });
+  Sweep sweep(rings);
+  const auto& segs = sweep.segs();
+  for (const Seg& s : segs)
+    if (s.lo == s.hi) return false;
+  bool simple = true;
+  std::size_t next = 0;
+  sweep.run(
+      false, [&](int, int) { return simple = false; },
+      [&](const IPoint& at) {
+        for (; next < starts.size() && !lex_less(at, starts[next].at); ++next) {
+          // Inside the outer ring and outside every other hole: directly
+          // above an edge of the outer ring with its interior above, or of
+          // another hole with that hole's interior below.
+          const int below = sweep.below(starts[next].from, starts[next].into);
+          if (below < 0) return simple = false;
+          const Seg& s = segs[static_cast<std::size_t>(below)];
+          const bool interior_above = s.forward == ccw[static_cast<std::size_t>(s.ring)];
+          if ((s.ring == 0) != interior_above) return simple = false;
+        }
+        return true;
+      },
+      [](int, int) {});
+  return simple;
+}
+
+std::vector<Location> locate(const Rings& rings, const std::vector<IPoint>& queries) {
+  std::vector<bool> ccw(rings.size());
+  for (std::size_t k = 0; k < rings.size(); ++k) ccw[k] = exact::twice_area(*rings[k]) > 0;
+  std::vector<Location> out(queries.size());
+  Sweep sweep(rings, queries);
+  const auto& segs = sweep.segs();
+  sweep.run(
+      false, [](int, int) { return true; }, [](const IPoint&) { return true; },
+      [&](int i, int below) {
+        Location& l = out[static_cast<std::size_t>(i)];
+        l.on_boundary = below == -2;
+        if (below < 0) return;
+        const Seg& s = segs[static_cast<std::size_t>(below)];
+        l.ring = s.ring;
+        l.inside = s.forward == ccw[static_cast<std::size_t>(s.ring)];
+      });
+  return out;
+}
+
+}  // namespace alphadecomp::sweep
