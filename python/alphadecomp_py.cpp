@@ -506,6 +506,16 @@ void bind_functions(py::module_& m) {
         py::arg("outer"), py::arg("holes") = no_holes,
         "Snap to the grid, repair, orient (outer CCW, holes CW) and put every ring in canonical order.");
 
+  m.def("normalize_all",
+        [](const py::object& outer, const py::object& holes) {
+          const Polygon p = polygon_from(outer, holes);
+          py::gil_scoped_release unlocked;
+          return normalize_all(p);
+        },
+        py::arg("outer"), py::arg("holes") = no_holes,
+        "Every disjoint piece of a polygon, normalised, largest first (a list of Shape). normalize() and the\n"
+        "functions that take rings raise InputError for a polygon of several pieces; pass each Shape instead.");
+
   m.def("decompose", &run_decompose, py::arg("outer"), py::arg("holes") = no_holes,
         py::arg("alpha") = py::make_tuple(0.05, 1.0), py::arg("tau") = 0.05, py::arg("method") = "alpha",
         py::arg("steps") = py::none(), py::arg("solver") = "dp", py::arg("engine") = "medial",

@@ -7,6 +7,7 @@
 #include "alphadecomp/bridges.hpp"
 #include "alphadecomp/decompose.hpp"
 #include "alphadecomp/features.hpp"
+#include "alphadecomp/report.hpp"
 
 namespace alphadecomp {
 
@@ -28,5 +29,13 @@ std::string persistence_svg(const FeatureSet& features, double tau, double width
 // minima as dots sized by concavity.
 std::string decomposition_svg(const Shape& shape, const FeatureSet& features, const Decomposition& d, double tau,
                               double width_px = 520);
+
+// The same for an input of several pieces (normalize_all), drawn together;
+// for one piece each is exactly the single-shape picture above.
+std::string bridges_svg(const std::vector<Shape>& pieces, const std::vector<std::vector<AlphaBridge>>& bridges,
+                        double alpha, double width_px = 520);
+std::string features_svg(const std::vector<Shape>& pieces, const std::vector<FeatureSet>& features, double tau,
+                         double width_px = 520);
+std::string decomposition_svg(const std::vector<PieceResult>& pieces, double tau, double width_px = 520);
 
 }  // namespace alphadecomp

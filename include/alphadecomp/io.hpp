@@ -40,6 +40,16 @@ Format format_from_name(const std::string& name);
 // foreground component with holes.
 PolygonSet load(const std::string& path, const LoadOptions& options = {});
 
+// What load() measured on the way, and what an image held beyond its largest
+// component.
+struct LoadReport {
+  double read_ms = 0;   // reading and parsing; for an image, reading and decoding
+  double trace_ms = 0;  // tracing an image
+  std::size_t components_left_out = 0;
+  std::size_t pixels_left_out = 0;
+};
+PolygonSet load(const std::string& path, const LoadOptions& options, LoadReport& report);
+
 // The readers behind load(); `name` only appears in error messages.
 PolygonSet read_poly(std::istream& in, const std::string& name);
 PolygonSet read_wkt(std::istream& in, const std::string& name);

@@ -44,6 +44,9 @@ Image decode_image(const unsigned char* bytes, std::size_t size, const std::stri
 // and InputError for a buffer that does not match width x height or a side
 // longer than 2^22 pixels (where the pinch vertices would leave the grid).
 Polygon trace(const Image& image);
+// The same, and how many other components there are and their pixels in all
+// (what trace() leaves out).
+Polygon trace(const Image& image, std::size_t& components_left_out, std::size_t& pixels_left_out);
 // Every foreground component, largest first (ties: first in scan order).
 std::vector<Polygon> trace_all(const Image& image);
 // Pixel count of the component that trace() returns (0 for no foreground).

@@ -10,6 +10,7 @@
 #include "alphadecomp/features.hpp"
 #include "alphadecomp/geometry.hpp"
 #include "alphadecomp/io.hpp"
+#include "alphadecomp/report.hpp"
 
 namespace alphadecomp::cli {
 
@@ -25,12 +26,22 @@ struct InputArgs {
 void add_input(CLI::App& cmd, InputArgs& args);
 
 struct LoadedShape {
-  Shape shape;
+  // Every piece of the input: the polygons of the file in order, each
+  // polygon's disjoint pieces largest first (normalize_all).
+  std::vector<Shape> pieces;
   std::size_t input_vertices = 0;  // before normalisation, over every polygon in the file
   std::size_t polygons = 0;        // polygons in the file
+  LeftOut left_out;                // an image's components other than the one traced
+  Timings timing;                  // the load stages: read, trace, normalize, mec
 };
-// The largest polygon of the input, normalised.
+// The input, read and normalised; nothing of it is dropped.
 LoadedShape load_shape(const InputArgs& args);
+// The input's only piece, for a command that shows one shape; an input of
+// several pieces is refused (exit 2) with a message saying so.
+const Shape& single_piece(const LoadedShape& s, const InputArgs& args, const std::string& command);
+// Milliseconds since the program proper began (its static initialisation,
+// after the dynamic loader is done): the `total` of a timing report.
+double ms_since_start();
 LoadOptions load_options(const InputArgs& args);
 
 struct AlphaArgs {

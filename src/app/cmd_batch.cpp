@@ -164,7 +164,8 @@ FolderRun run_folder(const std::vector<BatchInput>& inputs, const BatchOptions& 
           const std::string link = "explore/" + o.input.name + ".html";
           try {
             fs::create_directories(dir / "explore");
-            write_file_atomic((dir / link).string(), explore_page(load_shape(in).shape, eo));
+            const LoadedShape loaded = load_shape(in);
+            write_file_atomic((dir / link).string(), explore_page(single_piece(loaded, in, "explore"), eo));
             e.link = link;
           } catch (const std::exception& x) {
             std::cerr << "batch: " << o.input.name << ": no explore page: " << x.what() << "\n";

@@ -28,9 +28,10 @@ void add_bridges(CLI::App& app, Action& action) {
     action = [args] {
       const LoadedShape s = load_shape(args->input);
       const Engine engine = engine_from(args->engine);
-      const auto found = bridges(s.shape, args->alpha, engine);
-      const std::string json = bridges_json(s.shape, args->alpha, engine, found);
-      const std::string svg = args->svg.empty() ? "" : bridges_svg(s.shape, args->alpha, found);
+      std::vector<std::vector<AlphaBridge>> found;
+      for (const Shape& piece : s.pieces) found.push_back(bridges(piece, args->alpha, engine));
+      const std::string json = bridges_json(s.pieces, found, args->alpha, engine);
+      const std::string svg = args->svg.empty() ? "" : bridges_svg(s.pieces, found, args->alpha);
       write_output(args->out, json);
       if (!args->svg.empty()) write_output(args->svg, svg);
       return 0;

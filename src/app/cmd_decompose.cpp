@@ -34,18 +34,26 @@ void add_decompose(CLI::App& app, Action& action) {
       o.features = feature_options(args->alpha);
       o.decompose = args->cuts;
       set_method(o, args->method, args->acd_measure, args->acd_weights);
-      const Result r = decompose(s.shape, o);
-      if (args->check) {
-        const std::string problem = o.method == Method::Acd ? check_acd(s.shape, r.decomposition, o.acd)
-                                                            : check(s.shape, r.features, r.decomposition, o.decompose);
-        if (!problem.empty()) throw std::runtime_error("checker: " + problem);
+      // Each piece is its own shape, with its own D.
+      std::vector<PieceResult> pieces;
+      Timings timing = s.timing;
+      for (const Shape& piece : s.pieces) {
+        Result r = decompose(piece, o);
+        if (args->check) {
+          const std::string problem = o.method == Method::Acd ? check_acd(piece, r.decomposition, o.acd)
+                                                              : check(piece, r.features, r.decomposition, o.decompose);
+          if (!problem.empty()) throw std::runtime_error("checker: " + problem);
+        }
+        timing.sources += r.timing.sources;
+        timing.bridges_pockets += r.timing.bridges_pockets;
+        timing.cuts += r.timing.cuts;
+        pieces.push_back({piece, std::move(r.features), std::move(r.decomposition)});
       }
       ReportOptions ro;
       ro.timing = !args->no_timing;
-      const std::string json =
-          decomposition_json(args->input.path, s.shape, r.features, o, r.decomposition, r.timing, ro);
-      const std::string svg =
-          args->svg.empty() ? "" : decomposition_svg(s.shape, r.features, r.decomposition, o.decompose.tau);
+      timing.total = ms_since_start();
+      const std::string json = decomposition_json(args->input.path, pieces, o, timing, s.left_out, ro);
+      const std::string svg = args->svg.empty() ? "" : decomposition_svg(pieces, o.decompose.tau);
       write_output(args->out, json);
       if (!svg.empty()) write_output(args->svg, svg);
       return 0;

@@ -41,7 +41,7 @@ void add_explore(CLI::App& app, Action& action) {
       o.features = feature_options(args->alpha);
       o.decompose.solver = args->solver == "exact" ? Solver::Exact : Solver::DynamicProgram;
       if (o.title.empty()) o.title = std::filesystem::path(args->input.path).stem().string();
-      write_output(args->out, explore_page(s.shape, o));
+      write_output(args->out, explore_page(single_piece(s, args->input, "explore"), o));
       return 0;
     };
   });

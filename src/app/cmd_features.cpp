@@ -27,10 +27,15 @@ void add_features(CLI::App& app, Action& action) {
     action = [args] {
       const LoadedShape s = load_shape(args->input);
       const FeatureOptions fo = feature_options(args->alpha);
-      const FeatureSet fs = features(s.shape, fo);
-      const std::string json = features_json(args->input.path, s.shape, fs, fo, args->tau);
-      const std::string svg = args->svg.empty() ? "" : features_svg(s.shape, fs, args->tau);
-      const std::string plot = args->plot.empty() ? "" : persistence_svg(fs, args->tau);
+      std::vector<FeatureSet> fs;
+      for (const Shape& piece : s.pieces) fs.push_back(features(piece, fo));
+      const std::string json = features_json(args->input.path, s.pieces, fs, fo, args->tau, s.left_out);
+      const std::string svg = args->svg.empty() ? "" : features_svg(s.pieces, fs, args->tau);
+      // The barcode of every piece's minima, one bar each.
+      FeatureSet all = fs.front();
+      for (std::size_t k = 1; k < fs.size(); ++k)
+        all.features.insert(all.features.end(), fs[k].features.begin(), fs[k].features.end());
+      const std::string plot = args->plot.empty() ? "" : persistence_svg(all, args->tau);
       write_output(args->out, json);
       if (!svg.empty()) write_output(args->svg, svg);
       if (!plot.empty()) write_output(args->plot, plot);

@@ -1,3 +1,4 @@
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -26,22 +27,27 @@ LoadOptions load_options(const InputArgs& args) {
   return o;
 }
 
+namespace {
+// Set while the program's statics are initialised, before main().
+const std::chrono::steady_clock::time_point g_started = std::chrono::steady_clock::now();
+}  // namespace
+
 LoadedShape load_shape(const InputArgs& args) {
-  const PolygonSet polygons = load(args.path, load_options(args));
-  if (polygons.empty()) throw InputError("no polygon in the input", args.path);
   LoadedShape out;
+  LoadReport report;
+  const PolygonSet polygons = load(args.path, load_options(args), report);
+  if (polygons.empty()) throw InputError("no polygon in the input", args.path);
   out.polygons = polygons.size();
-  bool have = false;
+  out.timing.read = report.read_ms;
+  out.timing.trace = report.trace_ms;
+  out.left_out = {report.components_left_out, static_cast<double>(report.pixels_left_out)};
   for (std::size_t i = 0; i < polygons.size(); ++i) {
     out.input_vertices += polygons[i].vertex_count();
     try {
-      // Several outer boundaries: keep the largest piece over all of them.
-      for (Shape& s : normalize_all(polygons[i], {true})) {
-        if (!have || area(s.polygon) > area(out.shape.polygon)) {
-          out.shape = std::move(s);
-          have = true;
-        }
-      }
+      NormalizeTiming t;
+      for (Shape& s : normalize_all(polygons[i], t)) out.pieces.push_back(std::move(s));
+      out.timing.normalize += t.normalize_ms;
+      out.timing.mec += t.mec_ms;
     } catch (const InputError& e) {
       // Geometry errors do not know the file; name it, and the polygon when
       // the file holds several.
@@ -51,6 +57,18 @@ LoadedShape load_shape(const InputArgs& args) {
     }
   }
   return out;
+}
+
+const Shape& single_piece(const LoadedShape& s, const InputArgs& args, const std::string& command) {
+  if (s.pieces.size() != 1)
+    throw InputError(command + " shows one shape, and the input falls into " + std::to_string(s.pieces.size()) +
+                         " disjoint pieces (decompose, info, bridges and features handle several)",
+                     args.path);
+  return s.pieces.front();
+}
+
+double ms_since_start() {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - g_started).count();
 }
 
 void add_cut_options(CLI::App& cmd, DecomposeOptions& options) {

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <map>
 #include <mutex>
-#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -103,10 +102,13 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
 
-PolygonSet load_input(const BatchInput& input, const LoadOptions& lo) {
-  if (!input.inline_geometry) return load(input.source, lo);
+PolygonSet load_input(const BatchInput& input, const LoadOptions& lo, LoadReport& report) {
+  if (!input.inline_geometry) return load(input.source, lo, report);
+  const auto t0 = std::chrono::steady_clock::now();
   std::istringstream in(input.source);
-  return input.source[0] == '{' ? read_geojson(in, input.name) : read_wkt(in, input.name);
+  PolygonSet out = input.source[0] == '{' ? read_geojson(in, input.name) : read_wkt(in, input.name);
+  report.read_ms = ms_since(t0);
+  return out;
 }
 
 std::string csv_field(const std::string& s) {
@@ -158,29 +160,42 @@ ShapeOutcome run_shape(const BatchInput& input, const BatchOptions& options) {
   const std::string label = input.inline_geometry ? input.name : input.source;
   try {
     const auto t0 = std::chrono::steady_clock::now();
-    const PolygonSet polygons = load_input(input, options.load);
+    LoadReport report;
+    const PolygonSet polygons = load_input(input, options.load, report);
     if (polygons.empty()) throw InputError("no polygon in the input", label);
-    std::optional<Shape> shape;
+    Timings timing;
+    timing.read = report.read_ms;
+    timing.trace = report.trace_ms;
+    std::vector<Shape> shapes;
     for (const Polygon& p : polygons) {
-      for (Shape& s : normalize_all(p, {true})) {
-        if (!shape || area(s.polygon) > area(shape->polygon)) shape = std::move(s);
-      }
+      NormalizeTiming t;
+      for (Shape& s : normalize_all(p, t)) shapes.push_back(std::move(s));
+      timing.normalize += t.normalize_ms;
+      timing.mec += t.mec_ms;
     }
     o.load_ms = ms_since(t0);
-    const Result r = decompose(*shape, options.options);
+    // Each piece is its own shape, with its own D.
+    std::vector<PieceResult> pieces;
+    for (const Shape& shape : shapes) {
+      Result r = decompose(shape, options.options);
+      timing.sources += r.timing.sources;
+      timing.bridges_pockets += r.timing.bridges_pockets;
+      timing.cuts += r.timing.cuts;
+      o.vertices += shape.polygon.vertex_count();
+      o.holes += shape.polygon.holes.size();
+      o.components += r.decomposition.components.size();
+      o.cuts += r.decomposition.cuts.size();
+      for (const Feature& f : r.features.features) o.intolerable += f.concavity > options.options.decompose.tau ? 1 : 0;
+      pieces.push_back({shape, std::move(r.features), std::move(r.decomposition)});
+    }
     ReportOptions ro;
     ro.indent = -1;
     ro.timing = options.timing;
-    o.json = decomposition_json(label, *shape, r.features, options.options, r.decomposition, r.timing, ro);
-    if (options.svg) {
-      o.svg = decomposition_svg(*shape, r.features, r.decomposition, options.options.decompose.tau);
-    }
-    o.vertices = shape->polygon.vertex_count();
-    o.holes = shape->polygon.holes.size();
-    o.components = r.decomposition.components.size();
-    o.cuts = r.decomposition.cuts.size();
-    for (const Feature& f : r.features.features) o.intolerable += f.concavity > options.options.decompose.tau ? 1 : 0;
-    o.timing = r.timing;
+    const LeftOut left_out{report.components_left_out, static_cast<double>(report.pixels_left_out)};
+    if (options.svg) o.svg = decomposition_svg(pieces, options.options.decompose.tau);
+    timing.total = ms_since(t0);
+    o.json = decomposition_json(label, pieces, options.options, timing, left_out, ro);
+    o.timing = timing;
     o.ok = true;
   } catch (const InputError& e) {
     o.exit_code = 2;

@@ -334,14 +334,23 @@ std::vector<Polygon> trace_all(const Image& image) {
   return trace_components(raster, comps, wanted, order.size());
 }
 
-Polygon trace(const Image& image) {
+Polygon trace(const Image& image, std::size_t& components_left_out, std::size_t& pixels_left_out) {
   check_image(image);
   Raster raster(image);
   const Components comps = label_components(raster);
   if (comps.pixels.empty()) throw InputError("no foreground");
   std::vector<int> wanted(comps.pixels.size(), -1);
-  wanted[static_cast<std::size_t>(by_size(comps).front())] = 0;
+  const int largest = by_size(comps).front();
+  wanted[static_cast<std::size_t>(largest)] = 0;
+  components_left_out = comps.pixels.size() - 1;
+  pixels_left_out = std::accumulate(comps.pixels.begin(), comps.pixels.end(), std::size_t{0}) -
+                    comps.pixels[static_cast<std::size_t>(largest)];
   return std::move(trace_components(raster, comps, wanted, 1).front());
+}
+
+Polygon trace(const Image& image) {
+  std::size_t components = 0, pixels = 0;
+  return trace(image, components, pixels);
 }
 
 std::size_t largest_component_pixels(const Image& image) {

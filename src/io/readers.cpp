@@ -1,5 +1,6 @@
 // Choosing a reader: by extension, by name, and load() itself.
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -39,10 +40,24 @@ std::string read_whole_file(const std::string& path) {
   return io_detail::slurp(in, path);
 }
 
-PolygonSet load_image(const std::string& path, const std::string& name, bool invert) {
-  if (path != "-") return {trace(read_image(path, invert))};
-  const std::string bytes = io_detail::slurp(std::cin, name);
-  return {trace(decode_image(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), name, invert))};
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+PolygonSet load_image(const std::string& path, const std::string& name, bool invert, LoadReport& report) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Image image;
+  if (path != "-") {
+    image = read_image(path, invert);
+  } else {
+    const std::string bytes = io_detail::slurp(std::cin, name);
+    image = decode_image(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), name, invert);
+  }
+  report.read_ms = ms_since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  PolygonSet out{trace(image, report.components_left_out, report.pixels_left_out)};
+  report.trace_ms = ms_since(t1);
+  return out;
 }
 
 PolygonSet load_text(std::string_view text, Format format, bool sniff_json, const std::string& name) {
@@ -103,7 +118,7 @@ void enforce_vertex_limit(const PolygonSet& polygons, std::size_t limit, const s
     throw InputError("too many vertices: " + std::to_string(n) + " > " + std::to_string(limit), name);
 }
 
-PolygonSet load_unchecked(const std::string& path, const LoadOptions& options) {
+PolygonSet load_unchecked(const std::string& path, const LoadOptions& options, LoadReport& report) {
   const bool from_stdin = path == "-";
   const std::string name = from_stdin ? "<stdin>" : path;
   Format format = options.format;
@@ -112,15 +127,23 @@ PolygonSet load_unchecked(const std::string& path, const LoadOptions& options) {
     if (from_stdin) throw InputError("reading stdin needs an explicit format", name);
     format = format_from_path(path);
   }
-  if (format == Format::Image) return load_image(path, name, options.invert);
+  if (format == Format::Image) return load_image(path, name, options.invert, report);
+  const auto t0 = std::chrono::steady_clock::now();
   const std::string text = from_stdin ? io_detail::slurp(std::cin, name) : read_whole_file(path);
-  return load_text(text, format, sniff_json, name);
+  PolygonSet out = load_text(text, format, sniff_json, name);
+  report.read_ms = ms_since(t0);
+  return out;
 }
 
 }  // namespace
 
 PolygonSet load(const std::string& path, const LoadOptions& options) {
-  PolygonSet polygons = load_unchecked(path, options);
+  LoadReport report;
+  return load(path, options, report);
+}
+
+PolygonSet load(const std::string& path, const LoadOptions& options, LoadReport& report) {
+  PolygonSet polygons = load_unchecked(path, options, report);
   enforce_vertex_limit(polygons, options.max_vertices, path == "-" ? "<stdin>" : path);
   return polygons;
 }
