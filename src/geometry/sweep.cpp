@@ -151,8 +151,13 @@ class Sweep {
     for (std::size_t e = 0; e < events_.size();) {
       const IPoint p = events_[e].at;
       std::size_t end = e;
-      bool vertex = false;
-      while (end < events_.size() && events_[end].at == p) vertex |= events_[end++].kind != 3;
+      int ends = 0;  // edge end points here: two per vertex of a ring
+      while (end < events_.size() && events_[end].at == p) ends += events_[end++].kind != 3 ? 1 : 0;
+      const bool vertex = ends > 0;
+      // Two vertices at one point: when the edges of one end here and those
+      // of the other start here, the edges are never neighbours in the
+      // status, so the coincidence is caught here.
+      if (!every_pair && ends > 2 && !found(events_[end - 1].seg, events_[end - 2].seg)) return;
       for (std::size_t i = e; i < end && events_[i].kind == 3; ++i) {
         const auto it = status_.lower_bound(p);
         int below = -2;
