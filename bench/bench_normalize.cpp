@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <random>
 
@@ -60,7 +61,7 @@ Polygon random_ring(int n) {
 void run(benchmark::State& state, const Polygon& p) {
   for (auto _ : state) benchmark::DoNotOptimize(normalize_all(p));
   state.counters["vertices"] = static_cast<double>(p.vertex_count());
-  state.SetComplexityN(static_cast<benchmark::ComplexityN>(p.vertex_count()));
+  state.SetComplexityN(static_cast<std::int64_t>(p.vertex_count()));
 }
 
 void BM_NormalizeStar(benchmark::State& state) { run(state, star(static_cast<int>(state.range(0)))); }
@@ -71,7 +72,7 @@ void BM_SimplicitySweep(benchmark::State& state) {
   const Polygon p = star(static_cast<int>(state.range(0)));
   const IPolygon g = to_grid(grid_for_bounds(-1000, -1000, 1000, 1000), p);
   for (auto _ : state) benchmark::DoNotOptimize(sweep::is_simple_and_nested(g));
-  state.SetComplexityN(static_cast<benchmark::ComplexityN>(p.vertex_count()));
+  state.SetComplexityN(static_cast<std::int64_t>(p.vertex_count()));
 }
 
 }  // namespace
