@@ -11,6 +11,7 @@
 #include <random>
 #include <sstream>
 
+#include "alphadecomp/alphadecomp.hpp"
 #include "alphadecomp/bridges.hpp"
 #include "alphadecomp/geometry.hpp"
 #include "alphadecomp/trace.hpp"
@@ -139,4 +140,49 @@ TEST(BridgesCrossCheck, SeededRandomStarsWithStarHoles) {
     const std::string problems = cross_check(s);
     EXPECT_EQ(problems, "") << "star " << t << " with a hole, " << s.polygon.vertex_count() << " vertices";
   }
+}
+
+// Random rings of 15 vertices on a 21 x 21 lattice cross and touch themselves
+// everywhere, and leave vertices a fraction of a grid step from edges (two
+// such rings once failed the medial engine: "Voronoi edges on both sides of P
+// meet"). Whatever normalize_all() hands on must be valid for both engines:
+// both succeed, pass the checker and give as many components. (Where a nudge
+// leaves a wedge one grid step wide and 10^7 steps long, the engines' bridges
+// at alpha <= 0.1 can differ inside it, so bridges are not compared here.)
+TEST(BridgesCrossCheck, SeededRandomSelfCrossingRings) {
+  std::mt19937 rng(2012);
+  std::uniform_int_distribution<int> coordinate(0, 20);
+  int pieces = 0;
+  for (int t = 0; t < 300; ++t) {
+    Polygon p;
+    for (int i = 0; i < 15; ++i) p.outer.push_back({double(coordinate(rng)), double(coordinate(rng))});
+    std::vector<Shape> shapes;
+    try {
+      shapes = normalize_all(p);
+    } catch (const InputError&) {
+      continue;  // zero area, or contacts finer than the grid: refused with their place
+    }
+    std::ostringstream wkt;
+    wkt << "POLYGON ((";
+    for (const Point& q : p.outer) wkt << q.x << " " << q.y << ", ";
+    wkt << p.outer.front().x << " " << p.outer.front().y << "))";
+    SCOPED_TRACE("ring " + std::to_string(t) + ": " + wkt.str());
+    for (const Shape& s : shapes) {
+      ++pieces;
+      try {
+        std::vector<Polygon> components[2];
+        for (const Engine e : {Engine::Medial, Engine::Convolution}) {
+          Options options;
+          options.features.engine = e;
+          const Result r = decompose(s, options);
+          EXPECT_EQ(check(s, r.features, r.decomposition, options.decompose), "");
+          components[e == Engine::Medial ? 0 : 1] = r.decomposition.components;
+        }
+        EXPECT_EQ(components[0].size(), components[1].size());
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << e.what();
+      }
+    }
+  }
+  EXPECT_GE(pieces, 250);
 }

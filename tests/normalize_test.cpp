@@ -170,8 +170,28 @@ TEST(Sweep, SimpleAndNestedMatchesBruteForce) {
       for (std::size_t o = 0; o < p.holes.size() && expected; ++o)
         if (o != h && brute_locate(p.holes[o], p.holes[h][0]) == 1) expected = false;
     }
-    simple += expected;
-    EXPECT_EQ(sweep::is_simple_and_nested(p), expected) << "trial " << trial;
+    // A vertex within half a step of an edge is always found; one between
+    // half a step and a step may be.
+    const auto near = [&](double steps) {
+      const auto edges = edges_of(p);
+      for (const auto& e : edges)
+        for (const auto& f : edges)
+          for (const IPoint& v : {f.a, f.b}) {
+            const auto o = exact::orient(e.a, e.b, v);
+            const double len = std::hypot(double(e.b.x - e.a.x), double(e.b.y - e.a.y));
+            const bool inside = (v.x - e.a.x) * (e.b.x - e.a.x) + (v.y - e.a.y) * (e.b.y - e.a.y) >= 0 &&
+                                (v.x - e.b.x) * (e.b.x - e.a.x) + (v.y - e.b.y) * (e.b.y - e.a.y) <= 0;
+            if (o != 0 && inside && std::abs(double(o)) / len < steps) return true;
+          }
+      return false;
+    };
+    const bool swept = sweep::is_simple_and_nested(p);
+    if (expected && !near(1.0)) {
+      EXPECT_TRUE(swept) << "trial " << trial;
+      ++simple;
+    } else if (!expected || near(0.5)) {
+      EXPECT_FALSE(swept) << "trial " << trial;
+    }
   }
   EXPECT_GT(simple, 100);  // the test sees both answers often
 }

@@ -43,6 +43,16 @@ inline bool segments_meet(const IPoint& a, const IPoint& b, const IPoint& c, con
          (d4 == 0 && in_box(a, b, d));
 }
 
+// Whether p lies closer than one grid step to the segment a-b without
+// touching it. Only the foot of p inside the segment counts: an end point is
+// a grid point, at least a whole step from p unless it is p.
+inline bool within_a_step(const IPoint& a, const IPoint& b, const IPoint& p) {
+  const i64 dx = b.x - a.x, dy = b.y - a.y;
+  if ((p.x - a.x) * dx + (p.y - a.y) * dy < 0 || (p.x - b.x) * dx + (p.y - b.y) * dy > 0) return false;
+  const i128 o = orient(a, b, p);
+  return o != 0 && o * o < static_cast<i128>(dx) * dx + static_cast<i128>(dy) * dy;
+}
+
 // Twice the signed area of a ring (positive: counter-clockwise). 128 bits:
 // the partial sums of a long spiky ring can exceed 2^63.
 inline i128 twice_area(const IRing& r) {

@@ -236,8 +236,11 @@ class Nudge {
     auto worse = [&](const IPoint& a, const IPoint& c, const IPoint& d) {
       return meets(a, to, c, d) && !meets(v_, a, c, d);
     };
+    // Nor may the vertex stay within a step of them (a step along a
+    // nearly parallel edge keeps a gap too thin to resolve).
     return std::none_of(near_.begin(), near_.end(), [&](const auto& e) {
-      return worse(p_, e.first, e.second) || worse(q_, e.first, e.second);
+      return worse(p_, e.first, e.second) || worse(q_, e.first, e.second) ||
+             exact::within_a_step(e.first, e.second, to);
     });
   }
 
@@ -290,6 +293,16 @@ class Nudge {
   double mx_ = 0, my_ = 0, shortest_ = 0;
 };
 
+// The contacts within a piece: edges that meet, and vertices within a grid
+// step of an edge, a gap the medial engine cannot resolve (see
+// sweep::close_pairs); both are opened the same way.
+std::vector<std::pair<EdgeRef, EdgeRef>> contact_pairs(const sweep::Rings& rings) {
+  auto pairs = sweep::meeting_edges(rings, kEveryPair);
+  const auto close = sweep::close_pairs(rings, kEveryPair);
+  pairs.insert(pairs.end(), close.begin(), close.end());
+  return pairs;
+}
+
 // Of the endpoints f0, f1, e0, e1 (0..3), the one closest to the other
 // segment, if it lies within one grid step of it; otherwise -1.
 int endpoint_within_a_step(const IPoint& e0, const IPoint& e1, const IPoint& f0, const IPoint& f1) {
@@ -313,7 +326,7 @@ int endpoint_within_a_step(const IPoint& e0, const IPoint& e1, const IPoint& f0,
 // into P's interior angle there, which opens the contact into a neck.
 void separate_touching(IPolygon& p) {
   for (int round = 0; round < 8; ++round) {
-    const auto pairs = sweep::meeting_edges(sweep::rings_of(p), kEveryPair);
+    const auto pairs = contact_pairs(sweep::rings_of(p));
     if (pairs.empty()) return;
     std::vector<std::pair<int, int>> moves;  // (boundary, vertex)
     for (const auto& [e, f] : pairs) {
@@ -382,7 +395,7 @@ void separate_touching(IPolygon& p) {
       ring_of(p, k)[static_cast<std::size_t>(i)] = to;
     }
   }
-  if (!sweep::meeting_edges(sweep::rings_of(p), 1).empty()) throw GeometryError("cannot separate boundaries that touch");
+  if (!contact_pairs(sweep::rings_of(p)).empty()) throw GeometryError("cannot separate boundaries that touch");
 }
 
 // Where two edges meet: the end points that lie on the other edge, or failing
@@ -446,6 +459,12 @@ IPolygon close_contacts(const IPolygon& p, i64 half) {
     const auto [a, b] = edge_of(rings, e);
     const auto [c, d] = edge_of(rings, f);
     meeting_points(a, b, c, d, at);
+  }
+  for (const auto& [e, f] : sweep::close_pairs(rings, kEveryPair)) {
+    const auto [a, b] = edge_of(rings, e);
+    const auto [c, d] = edge_of(rings, f);
+    for (const auto& [x, y0, y1] : {std::tuple{a, c, d}, std::tuple{b, c, d}, std::tuple{c, a, b}, std::tuple{d, a, b}})
+      if (exact::within_a_step(y0, y1, x)) at.push_back(x);
   }
   std::vector<Piece> pieces = unite_with_squares(rings, at, half);
   if (pieces.size() != 1) throw GeometryError("cannot separate boundaries that touch");

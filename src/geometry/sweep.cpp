@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <set>
+#include <type_traits>
 
 #include "geometry/exact.hpp"
 
@@ -141,9 +142,12 @@ class Sweep {
   // point are paired up as well. `after(p)` runs once the edges starting at p
   // are in the status, and returns false to stop. `query(i, below)` tells for
   // query point i the edge directly below it, -1 for none, or -2 when the
-  // point lies on an edge.
-  template <class Found, class After, class Query>
-  void run(bool every_pair, Found&& found, After&& after, Query&& query) {
+  // point lies on an edge. `close(u, v)`, when given, is called at every
+  // vertex for the edge just below it and the edge just above it that lie
+  // within a grid step of it (u an edge at the vertex), and returns
+  // false to stop.
+  template <class Found, class After, class Query, class Close = std::nullptr_t>
+  void run(bool every_pair, Found&& found, After&& after, Query&& query, Close&& close = nullptr) {
     auto test = [&](int u, int v) {
       return !meet(segs_[static_cast<std::size_t>(u)], segs_[static_cast<std::size_t>(v)]) || found(u, v);
     };
@@ -197,9 +201,32 @@ class Sweep {
         if (it != status_.begin() && !test(*std::prev(it), ev.seg)) return;
         if (const auto next = std::next(it); next != status_.end() && !test(ev.seg, *next)) return;
       }
+      if constexpr (!std::is_same_v<std::decay_t<Close>, std::nullptr_t>) {
+        if (vertex && !close_neighbours(p, events_[end - 1].seg, close)) return;
+      }
       if (!after(p)) return;
       e = end;
     }
+  }
+
+  // The edges just below and just above vertex p (edges through p aside),
+  // each if it lies within a grid step of p. While no edges meet, an edge
+  // within d of p whose slope is at most 1 in magnitude lies within sqrt(2) d
+  // of p straight above or below it, and so does the neighbour on that side:
+  // one sweep in this frame and one with x and y swapped find every vertex
+  // within half a step of an edge. (The vertical through p
+  // meets such an edge inside it: a foot beyond an end point would put that
+  // grid point within 2d < 1 of p.)
+  template <class Close>
+  bool close_neighbours(const IPoint& p, int own, Close& close) {
+    auto it = status_.lower_bound(p);
+    auto near = [&](int u) {
+      const Seg& s = segs_[static_cast<std::size_t>(u)];
+      return exact::within_a_step(s.lo, s.hi, p);
+    };
+    if (it != status_.begin() && near(*std::prev(it)) && !close(own, *std::prev(it))) return false;
+    while (it != status_.end() && orient(segs_[static_cast<std::size_t>(*it)].lo, segs_[static_cast<std::size_t>(*it)].hi, p) == 0) ++it;
+    return it == status_.end() || !near(*it) || close(own, *it);
   }
 
   // The edge directly below the lower of two edges in the status, or -1.
@@ -263,6 +290,54 @@ std::vector<std::pair<EdgeRef, EdgeRef>> meeting_edges(const Rings& rings, std::
   return out;
 }
 
+namespace {
+
+// The rings with x and y swapped, the second frame of the clearance test.
+// Edges keep their EdgeRefs.
+std::vector<IRing> swapped(const Rings& rings) {
+  std::vector<IRing> out(rings.size());
+  for (std::size_t k = 0; k < rings.size(); ++k) {
+    out[k].reserve(rings[k]->size());
+    for (const IPoint& q : *rings[k]) out[k].push_back({q.y, q.x});
+  }
+  return out;
+}
+
+Rings pointers(const std::vector<IRing>& rings) {
+  Rings out;
+  out.reserve(rings.size());
+  for (const IRing& r : rings) out.push_back(&r);
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<EdgeRef, EdgeRef>> close_pairs(const Rings& rings, std::size_t max_report) {
+  std::vector<std::pair<EdgeRef, EdgeRef>> out;
+  if (max_report == 0) return out;
+  const std::vector<IRing> other = swapped(rings);
+  for (const Rings& frame : {rings, pointers(other)}) {
+    Sweep sweep(frame);
+    const auto& segs = sweep.segs();
+    sweep.run(
+        false, [](int, int) { return true; }, [](const IPoint&) { return true; }, [](int, int) {},
+        [&](int u, int v) {
+          EdgeRef r1 = ref(segs[static_cast<std::size_t>(u)]), r2 = ref(segs[static_cast<std::size_t>(v)]);
+          if (ref_less(r2, r1)) std::swap(r1, r2);
+          out.emplace_back(r1, r2);
+          return out.size() < 2 * max_report;
+        });
+  }
+  auto less = [](const auto& x, const auto& y) {
+    return ref_less(x.first, y.first) || (!ref_less(y.first, x.first) && ref_less(x.second, y.second));
+  };
+  std::sort(out.begin(), out.end(), less);
+  out.erase(std::unique(out.begin(), out.end(), [&](const auto& x, const auto& y) { return !less(x, y) && !less(y, x); }),
+            out.end());
+  if (out.size() > max_report) out.resize(max_report);
+  return out;
+}
+
 bool is_simple_and_nested(const IPolygon& p) {
   const Rings rings = rings_of(p);
   std::vector<bool> ccw(rings.size());
@@ -309,7 +384,14 @@ bool is_simple_and_nested(const IPolygon& p) {
         }
         return true;
       },
-      [](int, int) {});
+      [](int, int) {}, [&](int, int) { return simple = false; });
+  if (!simple) return false;
+  // The clearance in the other frame (no edges meet, so only that is left).
+  const std::vector<IRing> other = swapped(rings);
+  Sweep(pointers(other))
+      .run(
+          false, [&](int, int) { return simple = false; }, [](const IPoint&) { return true; }, [](int, int) {},
+          [&](int, int) { return simple = false; });
   return simple;
 }
 

@@ -24,8 +24,18 @@ Rings rings_of(const IPolygon& p);
 // holds at least one pair when any edges meet.
 std::vector<std::pair<EdgeRef, EdgeRef>> meeting_edges(const Rings& rings, std::size_t max_report);
 
-// Whether no two edges of p meet (as above), no edge has zero length, every
-// ring has nonzero area, and every hole lies inside the outer ring and outside
+// Pairs of edges of which one ends at a vertex lying within a grid step of
+// the other without touching it, each pair once with the smaller EdgeRef
+// first, sorted; at most max_report of them. While no two edges meet, every
+// vertex closer than half a step to an edge is in a pair. The medial
+// engine's Voronoi diagram cannot tell the sides of a gap narrower than a
+// step apart (it failed on such gaps with "Voronoi edge of unknown side" and
+// "Voronoi edges on both sides of P meet"): normalisation opens them like
+// contacts.
+std::vector<std::pair<EdgeRef, EdgeRef>> close_pairs(const Rings& rings, std::size_t max_report);
+
+// Whether no two edges of p meet (as above), close_pairs finds no vertex
+// near an edge, no edge has zero length, every ring has nonzero area, and every hole lies inside the outer ring and outside
 // every other hole: the polygon is already what normalisation makes of it, up
 // to orientation, collinear vertices and vertex order. Stops at the first fault.
 bool is_simple_and_nested(const IPolygon& p);
