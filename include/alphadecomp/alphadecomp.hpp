@@ -14,6 +14,7 @@
 #include "alphadecomp/features.hpp"
 #include "alphadecomp/geometry.hpp"
 #include "alphadecomp/io.hpp"
+#include "alphadecomp/preset.hpp"
 #include "alphadecomp/report.hpp"
 #include "alphadecomp/types.hpp"
 
@@ -28,6 +29,9 @@ struct Options {
   DecomposeOptions decompose; // tau, the solver and the knapsack capacity
   Method method = Method::Alpha;
   AcdOptions acd;             // tau, measure and weights of --method acd
+  // The preset these values started from (preset.hpp). Reports name it when
+  // it is not Paper; the values above are what the pipeline uses.
+  Preset preset = Preset::Paper;
 };
 
 struct Result {

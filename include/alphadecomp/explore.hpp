@@ -11,6 +11,7 @@
 #include "alphadecomp/cuts.hpp"
 #include "alphadecomp/decompose.hpp"
 #include "alphadecomp/features.hpp"
+#include "alphadecomp/preset.hpp"
 
 namespace alphadecomp {
 
@@ -24,6 +25,7 @@ struct ExploreOptions {
   int max_taus = 12;          // at most this many tau stops (the largest concavities win); each is a decompose()
   int max_alpha_views = 48;   // at most this many alpha samples are drawn (evenly picked)
   std::string title;          // plain text; names the input in the page and its downloads
+  Preset preset = Preset::Paper;  // recorded in the page's params when not Paper (the values are in features/decompose)
 };
 
 // What the page shows at one alpha sample.

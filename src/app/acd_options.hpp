@@ -1,4 +1,6 @@
-// The options of --method acd, shared by `decompose` and `batch`.
+// The options that choose and tune the method, shared by the subcommands that
+// decompose: --preset, the alpha options, --tau, --solver, --max-cuts,
+// --method and the ACD options.
 #pragma once
 #include <CLI/CLI.hpp>
 
@@ -6,12 +8,34 @@
 #include <vector>
 
 #include "alphadecomp/alphadecomp.hpp"
+#include "app/cli.hpp"
 
 namespace alphadecomp::cli {
 
-// --method alpha|acd, --acd-measure sl|sp|hybrid, --acd-weights a,b.
-void add_method(CLI::App& cmd, std::string& method, std::string& measure, std::vector<double>& weights);
-// Sets o.method and o.acd from the parsed options; ACD's tau is o.decompose.tau.
-void set_method(Options& o, const std::string& method, const std::string& measure, const std::vector<double>& weights);
+struct MethodArgs {
+  std::string preset = to_string(kDefaultPreset);
+  AlphaArgs alpha;
+  DecomposeOptions cuts;
+  std::string method = "alpha";
+  std::string acd_measure = "sl";
+  std::vector<double> acd_weights{AcdWeights{}.concavity, AcdWeights{}.distance};
+};
+
+// --preset paper|natural.
+void add_preset(CLI::App& cmd, std::string& preset);
+// --method alpha|acd.
+void add_method(CLI::App& cmd, std::string& method);
+// --acd-measure sl|sp|hybrid, --acd-weights a,b.
+void add_acd(CLI::App& cmd, MethodArgs& args);
+
+// True when the option `name` exists on cmd and was given on the command line.
+bool given(const CLI::App& cmd, const std::string& name);
+
+// preset_options(args.preset), then every one of the options above that was
+// given on cmd's command line put over it; --tau sets both methods' tau. The
+// defaults shown by --help are the paper preset's.
+Options resolve_options(const CLI::App& cmd, const MethodArgs& args);
+
+Method method_from(const std::string& name);
 
 }  // namespace alphadecomp::cli

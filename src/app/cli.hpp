@@ -42,6 +42,8 @@ struct AlphaArgs {
 };
 void add_alpha(CLI::App& cmd, AlphaArgs& args);
 FeatureOptions feature_options(const AlphaArgs& args);
+// The samples of --alphas "a,b,c" (empty for ""); InputError for one that is not a positive number.
+std::vector<double> parse_alphas(const std::string& list);
 Engine engine_from(const std::string& name);
 
 // --tau, --solver and --max-cuts, spelled the same by every subcommand that decomposes.

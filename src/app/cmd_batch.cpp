@@ -103,17 +103,13 @@ struct BatchArgs {
   std::vector<std::string> inputs;
   std::string out;
   int jobs = 0;
-  AlphaArgs alpha;
-  DecomposeOptions cuts;
+  MethodArgs method;
   bool invert = false;
   bool no_svg = false;
   bool no_timing = false;
   bool stream = false;
   bool explore = false;
-  std::string method = "alpha";
   std::string compare;
-  std::string acd_measure = "sl";
-  std::vector<double> acd_weights{AcdWeights{}.concavity, AcdWeights{}.distance};
 };
 
 struct FolderRun {
@@ -157,6 +153,7 @@ FolderRun run_folder(const std::vector<BatchInput>& inputs, const BatchOptions& 
           ExploreOptions eo;
           eo.features = bo.options.features;
           eo.decompose = bo.options.decompose;
+          eo.preset = bo.options.preset;
           eo.title = o.input.name;
           InputArgs in;
           in.path = o.input.source;
@@ -201,9 +198,11 @@ void add_batch(CLI::App& app, Action& action) {
   cmd->add_option("inputs", args->inputs, "Files, folders, or @list.txt files");
   cmd->add_option("-o,--output", args->out, "Output folder");
   cmd->add_option("-j,--jobs", args->jobs, "Parallel jobs; 0 = all cores")->check(CLI::Range(0, 1024))->capture_default_str();
-  add_alpha(*cmd, args->alpha);
-  add_cut_options(*cmd, args->cuts);
-  add_method(*cmd, args->method, args->acd_measure, args->acd_weights);
+  add_preset(*cmd, args->method.preset);
+  add_alpha(*cmd, args->method.alpha);
+  add_cut_options(*cmd, args->method.cuts);
+  add_method(*cmd, args->method.method);
+  add_acd(*cmd, args->method);
   cmd->add_option("--compare", args->compare,
                   "Also run this method (alpha or acd) and write OUTDIR/<method>/ for each, with OUTDIR/index.html "
                   "showing both side by side")
@@ -214,13 +213,11 @@ void add_batch(CLI::App& app, Action& action) {
   cmd->add_flag("--no-timing", args->no_timing, "Leave timing_ms out of the JSON lines");
   cmd->add_flag("--stream", args->stream,
                 "Read one input per line from stdin (a path, or a WKT or GeoJSON geometry); write JSONL to stdout");
-  cmd->callback([&action, args] {
-    action = [args]() -> int {
+  cmd->callback([&action, args, cmd] {
+    action = [args, cmd]() -> int {
       namespace fs = std::filesystem;
       BatchOptions bo;
-      bo.options.features = feature_options(args->alpha);
-      bo.options.decompose = args->cuts;
-      set_method(bo.options, args->method, args->acd_measure, args->acd_weights);
+      bo.options = resolve_options(*cmd, args->method);
       bo.load.invert = args->invert;
       bo.timing = !args->no_timing;
 
@@ -242,7 +239,7 @@ void add_batch(CLI::App& app, Action& action) {
       }
       if (args->out.empty()) throw CLI::RequiredError("--output");
       if (args->inputs.empty()) throw InputError("batch: no inputs given");
-      if (args->compare == args->method) throw InputError("batch: --compare names the method already chosen by --method");
+      if (args->compare == args->method.method) throw InputError("batch: --compare names the method already chosen by --method");
       // Before any file is opened, so that an early Ctrl-C also leaves none half written.
       install_sigint();
       const std::vector<BatchInput> inputs = expand_inputs(args->inputs);
@@ -254,16 +251,16 @@ void add_batch(CLI::App& app, Action& action) {
       // them side by side (the paper's Fig. 10 next to Figs. 11 and 12).
       std::vector<GalleryColumn> columns;
       int code = 0;
-      for (const std::string& method : {args->method, args->compare}) {
-        set_method(bo.options, method, args->acd_measure, args->acd_weights);
+      for (const std::string& method : {args->method.method, args->compare}) {
+        bo.options.method = method_from(method);
         FolderRun run = run_folder(inputs, bo, *args, dir / method, method + "/");
         code = worst(code, run.code);
-        columns.push_back({method == "acd" ? "ACD (" + args->acd_measure + ")" : "α-decomposition",
+        columns.push_back({method == "acd" ? "ACD (" + args->method.acd_measure + ")" : "α-decomposition",
                            std::move(run.gallery)});
         if (g_interrupted.load()) break;
       }
       write_file_atomic((dir / "index.html").string(),
-                        comparison_gallery("alphadecomp batch: " + args->method + " vs. " + args->compare + ", " +
+                        comparison_gallery("alphadecomp batch: " + args->method.method + " vs. " + args->compare + ", " +
                                                std::to_string(inputs.size()) + " shapes",
                                            columns));
       return code;

@@ -8,32 +8,27 @@ void add_decompose(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("decompose", "Decompose a shape into natural parts (Section 5)");
   struct Args {
     InputArgs input;
-    AlphaArgs alpha;
-    DecomposeOptions cuts;
+    MethodArgs method;
     std::string out = "-";
     std::string svg;
     bool no_timing = false;
     bool check = false;
-    std::string method = "alpha";
-    std::string acd_measure = "sl";
-    std::vector<double> acd_weights{AcdWeights{}.concavity, AcdWeights{}.distance};
   };
   auto args = std::make_shared<Args>();
   add_input(*cmd, args->input);
-  add_alpha(*cmd, args->alpha);
-  add_cut_options(*cmd, args->cuts);
-  add_method(*cmd, args->method, args->acd_measure, args->acd_weights);
+  add_preset(*cmd, args->method.preset);
+  add_alpha(*cmd, args->method.alpha);
+  add_cut_options(*cmd, args->method.cuts);
+  add_method(*cmd, args->method.method);
+  add_acd(*cmd, args->method);
   cmd->add_option("-o,--output", args->out, "JSON output file, - for stdout")->capture_default_str();
   cmd->add_option("--svg", args->svg, "Draw the decomposition");
   cmd->add_flag("--no-timing", args->no_timing, "Leave out timing_ms, so that reruns are byte-identical");
   cmd->add_flag("--check", args->check, "Run the invariant checker on the result; exit 1 if it fails");
-  cmd->callback([&action, args] {
-    action = [args] {
+  cmd->callback([&action, args, cmd] {
+    action = [args, cmd] {
       const LoadedShape s = load_shape(args->input);
-      Options o;
-      o.features = feature_options(args->alpha);
-      o.decompose = args->cuts;
-      set_method(o, args->method, args->acd_measure, args->acd_weights);
+      const Options o = resolve_options(*cmd, args->method);
       const Result r = decompose(s.shape, o);
       if (args->check) {
         const std::string problem = o.method == Method::Acd ? check_acd(s.shape, r.decomposition, o.acd)

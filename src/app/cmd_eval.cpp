@@ -12,12 +12,9 @@ void add_eval(CLI::App& app, Action& action) {
   struct Args {
     std::string dataset, out, html, shape;
     std::vector<std::string> methods{"alpha"};
-    AlphaArgs alpha;
-    double tau = 0.05;
+    MethodArgs method;
     int jobs = 1;
     bool no_timing = false;
-    std::string acd_measure = "sl";
-    std::vector<double> acd_weights{AcdWeights{}.concavity, AcdWeights{}.distance};
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--dataset", args->dataset, "Folder with Shapes/, Annotations/, Majority/")->required();
@@ -25,20 +22,19 @@ void add_eval(CLI::App& app, Action& action) {
       ->delimiter(',')
       ->check(CLI::IsMember({"alpha", "acd"}))
       ->capture_default_str();
-  add_alpha(*cmd, args->alpha);
-  cmd->add_option("--tau", args->tau, "Concavity tolerance, as a fraction of D")->check(CLI::NonNegativeNumber)->capture_default_str();
+  add_preset(*cmd, args->method.preset);
+  add_alpha(*cmd, args->method.alpha);
+  cmd->add_option("--tau", args->method.cuts.tau, "Concavity tolerance, as a fraction of D")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("-o,--output", args->out, "JSON report")->required();
   cmd->add_option("--html", args->html, "HTML report");
   cmd->add_option("--shape", args->shape, "Shape drawn in the HTML report (default: the first)");
   cmd->add_option("-j,--jobs", args->jobs, "Threads")->check(CLI::Range(1, 1024))->capture_default_str();
   cmd->add_flag("--no-timing", args->no_timing, "Leave out the elapsed time");
-  cmd->callback([&action, args] {
-    action = [args]() -> int {
+  cmd->callback([&action, args, cmd] {
+    action = [args, cmd]() -> int {
       EvalOptions eo;
       eo.methods.clear();
-      eo.options.features = feature_options(args->alpha);
-      eo.options.decompose.tau = args->tau;
-      set_method(eo.options, "alpha", args->acd_measure, args->acd_weights);
+      eo.options = resolve_options(*cmd, args->method);
       for (const auto& m : args->methods) eo.methods.push_back(m == "acd" ? Method::Acd : Method::Alpha);
       eo.jobs = args->jobs;
       const EvalReport r = evaluate_dataset(args->dataset, eo);

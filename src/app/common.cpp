@@ -87,29 +87,34 @@ void add_alpha(CLI::App& cmd, AlphaArgs& args) {
 
 Engine engine_from(const std::string& name) { return name == "convolution" ? Engine::Convolution : Engine::Medial; }
 
+std::vector<double> parse_alphas(const std::string& list) {
+  std::vector<double> alphas;
+  if (list.empty()) return alphas;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double a = 0;
+    try {
+      a = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(a) || a <= 0) {
+      throw InputError("--alphas: '" + item + "' is not a positive number");
+    }
+    alphas.push_back(a);
+  }
+  return alphas;
+}
+
 FeatureOptions feature_options(const AlphaArgs& args) {
   FeatureOptions o;
   o.alpha_min = args.alpha_min;
   o.alpha_max = args.alpha_max;
   o.alpha_steps = args.alpha_steps;
   o.engine = engine_from(args.engine);
-  if (!args.alphas.empty()) {
-    std::stringstream ss(args.alphas);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      std::size_t used = 0;
-      double a = 0;
-      try {
-        a = std::stod(item, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != item.size() || !std::isfinite(a) || a <= 0) {
-        throw InputError("--alphas: '" + item + "' is not a positive number");
-      }
-      o.alphas.push_back(a);
-    }
-  }
+  o.alphas = parse_alphas(args.alphas);
   if (o.alphas.empty() && o.alpha_min > o.alpha_max) {
     throw InputError("--alpha-min must not exceed --alpha-max");
   }

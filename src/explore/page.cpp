@@ -198,13 +198,16 @@ json tau_json(const VertexIndex& index, const Grid& grid, const ExploreTau& t) {
 
 json params_json(const ExploreOptions& o, const ExploreData& d) {
   const FeatureOptions& f = o.features;
-  return {{"alphas", d.hierarchy.features.alphas},
-          {"alpha_min", f.alphas.empty() ? f.alpha_min : f.alphas.front()},
-          {"alpha_max", f.alphas.empty() ? f.alpha_max : f.alphas.back()},
-          {"alpha_steps", f.alphas.empty() ? f.alpha_steps : static_cast<int>(f.alphas.size())},
-          {"engine", f.engine == Engine::Convolution ? "convolution" : "medial"},
-          {"solver", o.decompose.solver == Solver::Exact ? "exact" : "dp"},
-          {"max_cuts", o.decompose.max_cuts}};
+  json params = {{"alphas", d.hierarchy.features.alphas},
+                 {"alpha_min", f.alphas.empty() ? f.alpha_min : f.alphas.front()},
+                 {"alpha_max", f.alphas.empty() ? f.alpha_max : f.alphas.back()},
+                 {"alpha_steps", f.alphas.empty() ? f.alpha_steps : static_cast<int>(f.alphas.size())},
+                 {"engine", f.engine == Engine::Convolution ? "convolution" : "medial"},
+                 {"solver", o.decompose.solver == Solver::Exact ? "exact" : "dp"},
+                 {"max_cuts", o.decompose.max_cuts}};
+  // As in decompose's report: only a non-paper preset is named.
+  if (o.preset != Preset::Paper) params["preset"] = to_string(o.preset);
+  return params;
 }
 
 json page_json(const Shape& shape, const ExploreData& data, const ExploreOptions& options) {

@@ -153,30 +153,39 @@ json decomposition_object(const std::string& input, const Shape& shape, const Fe
 }
 }  // namespace
 
-std::string decomposition_json(const std::string& input, const Shape& shape, const FeatureSet& features,
-                               const FeatureOptions& feature_options, const DecomposeOptions& decompose_options,
-                               const Decomposition& d, const Timings& timing, const ReportOptions& options) {
+namespace {
+json alpha_decomposition_params(const FeatureSet& features, const FeatureOptions& feature_options,
+                                const DecomposeOptions& decompose_options) {
   json params = alpha_params(features, feature_options);
   params["method"] = "alpha";
   params["tau"] = decompose_options.tau;
   params["solver"] = decompose_options.solver == Solver::Exact ? "exact" : "dp";
   params["max_cuts"] = decompose_options.max_cuts;
+  return params;
+}
+}  // namespace
+
+std::string decomposition_json(const std::string& input, const Shape& shape, const FeatureSet& features,
+                               const FeatureOptions& feature_options, const DecomposeOptions& decompose_options,
+                               const Decomposition& d, const Timings& timing, const ReportOptions& options) {
+  const json params = alpha_decomposition_params(features, feature_options, decompose_options);
   return dump(decomposition_object(input, shape, features, params, decompose_options.tau, d, timing, options), options);
 }
 
 std::string decomposition_json(const std::string& input, const Shape& shape, const FeatureSet& features,
                                const Options& method_options, const Decomposition& d, const Timings& timing,
                                const ReportOptions& options) {
-  if (method_options.method == Method::Alpha) {
-    return decomposition_json(input, shape, features, method_options.features, method_options.decompose, d, timing,
-                              options);
-  }
+  const bool alpha = method_options.method == Method::Alpha;
   const AcdOptions& acd = method_options.acd;
-  const json params = {{"method", "acd"},
-                       {"tau", acd.tau},
-                       {"acd_measure", acd_measure_name(acd.measure)},
-                       {"acd_weights", {acd.weights.concavity, acd.weights.distance}}};
-  return dump(decomposition_object(input, shape, features, params, acd.tau, d, timing, options), options);
+  json params = alpha ? alpha_decomposition_params(features, method_options.features, method_options.decompose)
+                      : json{{"method", "acd"},
+                             {"tau", acd.tau},
+                             {"acd_measure", acd_measure_name(acd.measure)},
+                             {"acd_weights", {acd.weights.concavity, acd.weights.distance}}};
+  // Only a non-paper preset is named: a paper report is the same whatever the default preset.
+  if (method_options.preset != Preset::Paper) params["preset"] = to_string(method_options.preset);
+  const double tau = alpha ? method_options.decompose.tau : acd.tau;
+  return dump(decomposition_object(input, shape, features, params, tau, d, timing, options), options);
 }
 
 std::string error_json(const std::string& input, const std::string& message) {

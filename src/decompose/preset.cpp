@@ -1,0 +1,31 @@
+#include "alphadecomp/preset.hpp"
+
+#include "alphadecomp/alphadecomp.hpp"
+#include "io/io_detail.hpp"
+
+namespace alphadecomp {
+
+Options preset_options(Preset preset) {
+  Options o;
+  o.preset = preset;
+  switch (preset) {
+    case Preset::Paper:
+      break;
+    case Preset::Natural:
+      // Until its own choices land, natural runs with the paper's values.
+      break;
+  }
+  return o;
+}
+
+const char* to_string(Preset preset) { return preset == Preset::Natural ? "natural" : "paper"; }
+
+Preset parse_preset(const std::string& name) {
+  for (Preset p : all_presets())
+    if (name == to_string(p)) return p;
+  throw InputError("unknown preset " + io_detail::quote_token(name) + " (choose paper or natural)");
+}
+
+std::vector<Preset> all_presets() { return {Preset::Paper, Preset::Natural}; }
+
+}  // namespace alphadecomp
