@@ -173,6 +173,33 @@ if(ALPHADECOMP_PYTHON)
   add_subdirectory(python)
 endif()
 
+# ---------------------------------------------------------------- eval against gt_eval.py
+# `alphadecomp eval` must report gt_eval.py's figures (the project's yardstick,
+# beside the data); each test skips (77) without gt_eval, numpy or the split.
+if(ALPHADECOMP_TESTS)
+  set(ALPHADECOMP_GT_EVAL "${ALPHADECOMP_DATA_DIR}/../tools/gt_eval.py" CACHE FILEPATH "gt_eval.py")
+  # Debian's interpreter first: numpy is installed for it.
+  find_program(ALPHADECOMP_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  find_program(ALPHADECOMP_PYTHON3 NAMES python3)
+  if(ALPHADECOMP_PYTHON3)
+    foreach(split fixture dev)
+      if(split STREQUAL "fixture")
+        set(dir ${PROJECT_SOURCE_DIR}/tests/data/eval)
+      else()
+        set(dir ${ALPHADECOMP_DATA_DIR}/shape-structure)
+      endif()
+      add_test(NAME eval_vs_gt_eval_${split}
+        COMMAND ${ALPHADECOMP_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/eval_gt_eval_test.py $<TARGET_FILE:alphadecomp_cli>
+                ${ALPHADECOMP_GT_EVAL} ${dir} ${PROJECT_BINARY_DIR}/eval-vs-gt-eval-${split})
+      set_tests_properties(eval_vs_gt_eval_${split} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${ALPHADECOMP_TEST_TIMEOUT})
+    endforeach()
+  endif()
+  add_test(NAME eval_browser
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/eval_browser_test.sh $<TARGET_FILE:alphadecomp_cli>
+            ${PROJECT_SOURCE_DIR}/tests/data/eval ${PROJECT_BINARY_DIR}/eval-browser ${ALPHADECOMP_DATA_DIR}/shape-structure)
+  set_tests_properties(eval_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${ALPHADECOMP_TEST_TIMEOUT})
+endif()
+
 # ---------------------------------------------------------------- explorer in a browser
 # Drives the explore page in headless Chromium; skipped (77) without chromium.
 if(ALPHADECOMP_TESTS)

@@ -43,4 +43,8 @@ std::string comparison_page(const std::string& title, const std::vector<std::str
 // Escapes text for HTML content and attribute values.
 std::string html_escape(const std::string& s);
 
+// The start of every page of the project: doctype, head with the galleries'
+// style sheet plus `extra_css`, and the title (plain text) as <h1>.
+std::string html_page_head(const std::string& title, const std::string& extra_css = "");
+
 }  // namespace alphadecomp

@@ -1,5 +1,5 @@
+#include <algorithm>
 #include <iostream>
-#include <thread>
 
 #include "alphadecomp/eval.hpp"
 #include "app/acd_options.hpp"
@@ -8,42 +8,94 @@
 namespace alphadecomp::cli {
 
 void add_eval(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("eval", "Score decompositions against the human ones of the 2D Shape Structure Dataset");
+  auto* cmd = app.add_subcommand(
+      "eval", "Score decompositions against the human ones of the 2D Shape Structure Dataset, as gt_eval.py does");
   struct Args {
-    std::string dataset, out, html, shape;
+    std::string dataset, out, html, parts, sort;
     std::vector<std::string> methods{"alpha"};
+    std::vector<std::string> presets{"paper", "natural"};
+    std::vector<std::string> baselines{"one-part", "human", "majority"};
+    std::vector<std::string> classes, names;
     MethodArgs method;
+    int human_max_pairs = EvalOptions{}.human_max_pairs;
     int jobs = 1;
     bool no_timing = false;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("--dataset", args->dataset, "Folder with Shapes/, Annotations/, Majority/")->required();
-  cmd->add_option("--method", args->methods, "alpha and/or acd, comma-separated")
+  cmd->add_option("--dataset", args->dataset, "Split folder with Shapes/, Annotations/, Majority/")->required();
+  cmd->add_option("--method", args->methods, "alpha and/or acd, comma-separated; alpha runs once per preset")
       ->delimiter(',')
       ->check(CLI::IsMember({"alpha", "acd"}))
       ->capture_default_str();
-  add_preset(*cmd, args->method.preset);
+  cmd->add_option("--preset", args->presets,
+                  "Presets of alpha-decomposition to score, comma-separated; each is a method labelled by its name. "
+                  "Options given explicitly override the presets' values (the defaults shown are paper's)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"paper", "natural"}))
+      ->capture_default_str();
+  cmd->add_option("--baseline", args->baselines, "Baselines, comma-separated: one-part, human, majority")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"one-part", "human", "majority"}))
+      ->capture_default_str();
   add_alpha(*cmd, args->method.alpha);
-  cmd->add_option("--tau", args->method.cuts.tau, "Concavity tolerance, as a fraction of D")->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd->add_option("-o,--output", args->out, "JSON report")->required();
-  cmd->add_option("--html", args->html, "HTML report");
-  cmd->add_option("--shape", args->shape, "Shape drawn in the HTML report (default: the first)");
+  add_cut_options(*cmd, args->method.cuts);
+  add_acd(*cmd, args->method);
+  cmd->add_option("--classes", args->classes, "Keep only these classes, comma-separated")->delimiter(',');
+  cmd->add_option("--names", args->names, "Keep only these shapes, comma-separated")->delimiter(',');
+  cmd->add_option("--human-max-pairs", args->human_max_pairs,
+                  "Human baseline: every annotator pair up to this many per shape, else this many seeded random "
+                  "pairs, as gt_eval draws them (0 = always every pair)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("-o,--output", args->out, "JSON report (gt_eval's layout), - for stdout")->required();
+  cmd->add_option("--html", args->html, "Gallery: every scored shape sorted by RI, worst first");
+  cmd->add_option("--sort", args->sort, "Method whose RI sorts the gallery (default: the last decomposition)");
+  cmd->add_option("--parts", args->parts,
+                  "Also write each decomposition to DIR/<method>/<shape>.json (gt_eval reads these as candidates)");
   cmd->add_option("-j,--jobs", args->jobs, "Threads")->check(CLI::Range(1, 1024))->capture_default_str();
   cmd->add_flag("--no-timing", args->no_timing, "Leave out the elapsed time");
   cmd->callback([&action, args, cmd] {
     action = [args, cmd]() -> int {
       EvalOptions eo;
       eo.methods.clear();
-      eo.options = resolve_options(*cmd, args->method);
-      for (const auto& m : args->methods) eo.methods.push_back(m == "acd" ? Method::Acd : Method::Alpha);
+      for (const std::string& m : args->methods) {
+        if (m == "acd") {
+          MethodArgs a = args->method;
+          Options o = resolve_options(*cmd, a);
+          o.method = Method::Acd;
+          eo.methods.push_back({"acd", o});
+          continue;
+        }
+        for (const std::string& p : args->presets) {
+          MethodArgs a = args->method;
+          a.preset = p;
+          Options o = resolve_options(*cmd, a);
+          o.method = Method::Alpha;
+          eo.methods.push_back({p, o});
+        }
+      }
+      eo.baselines = args->baselines;
+      eo.classes = args->classes;
+      eo.names = args->names;
+      eo.human_max_pairs = args->human_max_pairs;
+      eo.parts_dir = args->parts;
       eo.jobs = args->jobs;
+      if (!args->sort.empty()) {
+        bool known = std::find(eo.baselines.begin(), eo.baselines.end(), args->sort) != eo.baselines.end();
+        for (const EvalMethod& m : eo.methods) known = known || m.label == args->sort;
+        if (!known) throw InputError("eval: --sort names no method of this run");
+      }
       const EvalReport r = evaluate_dataset(args->dataset, eo);
-      for (const auto& p : r.problems) std::cerr << "eval: " << p << "\n";
+      // Check the sort key before anything is written.
+      const std::string page = args->html.empty() ? "" : eval_html(r, args->sort);
       write_output(args->out, eval_json(r, !args->no_timing));
-      if (!args->html.empty()) write_output(args->html, eval_html(r, args->shape));
-      for (const auto& row : r.rows)
-        std::cerr << "eval: " << row.name << " RI " << row.scores.rand_index << " GCE " << row.scores.gce << " LCE "
-                  << row.scores.lce << " parts " << row.scores.part_diff << " (" << row.shapes << " shapes)\n";
+      if (!args->html.empty()) write_output(args->html, page);
+      for (const MethodReport& m : r.methods)
+        for (const auto& [kind, v] : m.skipped)
+          for (const std::string& s : v) std::cerr << "eval: [" << m.label << "] skipped " << kind << ": " << s << "\n";
+      for (const auto& [kind, v] : r.issues.lists) std::cerr << "eval: data issue " << kind << ": " << v.size() << "\n";
+      for (const auto& [kind, v] : r.issues.by_shape) std::cerr << "eval: data issue " << kind << ": " << v.size() << "\n";
+      std::cerr << "eval: " << r.listed << " shapes listed, " << r.shapes.size() << " scored\n" << eval_table(r);
       return 0;
     };
   });

@@ -108,14 +108,6 @@ std::string tile_html(const Tile& t) {
 
 std::string group_id(std::size_t i) { return "group-" + std::to_string(i + 1); }
 
-std::string page_head(const std::string& title) {
-  std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  out += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-  out += "<title>" + html_escape(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
-  out += "<h1>" + html_escape(title) + "</h1>\n";
-  return out;
-}
-
 template <class Item>
 std::string group_nav(const std::vector<Group<Item>>& groups) {
   std::size_t named = 0;
@@ -161,10 +153,18 @@ std::string comparison_cell(const Tile& t) {
 
 std::string html_escape(const std::string& s) { return xml_escape(s); }
 
+std::string html_page_head(const std::string& title, const std::string& extra_css) {
+  std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  out += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+  out += "<title>" + html_escape(title) + "</title>\n<style>" + kStyle + extra_css + "</style>\n</head>\n<body>\n";
+  out += "<h1>" + html_escape(title) + "</h1>\n";
+  return out;
+}
+
 std::string gallery_page(const std::string& title, const std::vector<Tile>& tiles, const std::string& intro,
                          const std::map<std::string, std::string>& group_summary) {
   const auto groups = group_tiles(tiles);
-  std::string out = page_head(title);
+  std::string out = html_page_head(title);
   out += paragraphs(intro, nullptr);
   out += group_nav(groups);
 
@@ -184,7 +184,7 @@ std::string comparison_page(const std::string& title, const std::vector<std::str
                             const std::vector<ComparisonRow>& rows, const std::string& intro,
                             const std::map<std::string, std::vector<std::string>>& group_summary) {
   const auto groups = group_tiles(rows);
-  std::string out = page_head(title);
+  std::string out = html_page_head(title);
   out += paragraphs(intro, nullptr);
   out += group_nav(groups);
   for (std::size_t i = 0; i < groups.size(); ++i) {
