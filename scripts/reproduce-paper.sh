@@ -26,15 +26,16 @@ classes="octopus dog horse fly beetle"
 for c in $classes; do ls "$data/$c"-*.gif >>"$out/table1.txt"; done
 ls "$data"/*-10.gif >"$out/fig9.txt"
 
+# The paper's method and parameters, whatever the default preset is.
 for engine in medial convolution; do
-  "$cli" batch "@$out/table1.txt" -o "$out/table1-$engine" --jobs "$jobs" --engine "$engine"
+  "$cli" batch "@$out/table1.txt" -o "$out/table1-$engine" --jobs "$jobs" --preset paper --engine "$engine"
 done
-"$cli" batch "@$out/fig9.txt" -o "$out/fig9" --jobs "$jobs"
+"$cli" batch "@$out/fig9.txt" -o "$out/fig9" --jobs "$jobs" --preset paper
 # Fig. 10: ACD (tau 0.05, concavity and cut-length weights 0.5 each, as in
 # the paper's caption) against alpha-decomposition on the octopus and dog
 # classes, side by side on out/paper/fig10/index.html.
 for c in octopus dog; do ls "$data/$c"-*.gif | sort -V; done >"$out/fig10.txt"
-"$cli" batch "@$out/fig10.txt" -o "$out/fig10" --jobs "$jobs" --tau 0.05 \
+"$cli" batch "@$out/fig10.txt" -o "$out/fig10" --jobs "$jobs" --preset paper --tau 0.05 \
   --compare acd --acd-measure sl --acd-weights 0.5,0.5
 
 # Per-class statistics from summary.csv (columns: name,group,input,ok,vertices,
@@ -58,7 +59,7 @@ stats "$out/table1-convolution/summary.csv" >"$out/stats-convolution.txt"
   echo
   echo "Made by \`scripts/reproduce-paper.sh\` on $(date -u +%Y-%m-%d) — $(nproc) cores,"
   echo "$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(free -g | awk '/Mem:/ {print $2}') GiB."
-  echo "Defaults: α from 0.05 to 1, τ = 0.05 of D, DP solver. Galleries: \`out/paper/*/index.html\`."
+  echo "\`--preset paper\`: α from 0.05 to 1, τ = 0.05 of D, DP solver. Galleries: \`out/paper/*/index.html\`."
   echo
   echo "## Component counts (Figs. 11–15)"
   echo
