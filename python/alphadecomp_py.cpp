@@ -165,16 +165,21 @@ double finite_number(const py::handle& obj, const std::string& what) {
 }
 
 // alpha: one number (a single sample) or (min, max) sampled geometrically in
-// `steps` samples (None: the library's default; 0: continuous). `alphas`, when
-// given, lists the samples explicitly and overrides both.
-FeatureOptions feature_options(const py::object& alpha, const py::object& steps, const py::object& alphas,
-                               const std::string& engine) {
-  FeatureOptions o;
-  o.engine = engine_from(engine);
-  if (!steps.is_none()) o.alpha_steps = py::cast<int>(steps);
+// `steps` samples (0: continuous). `alphas`, when given, lists the samples
+// explicitly and overrides both. None leaves `base`'s value; a range or steps
+// given replace base's explicit samples.
+FeatureOptions feature_options(FeatureOptions o, const py::object& alpha, const py::object& steps,
+                               const py::object& alphas, const py::object& engine) {
+  if (!engine.is_none()) o.engine = engine_from(engine.cast<std::string>());
+  if (!steps.is_none()) {
+    o.alpha_steps = py::cast<int>(steps);
+    o.alphas.clear();
+  }
   if (!alphas.is_none()) {
+    o.alphas.clear();
     for (const py::handle a : alphas) o.alphas.push_back(finite_number(a, "alphas"));
     if (o.alphas.empty()) throw InputError("alphas: expected at least one sample");
+  } else if (alpha.is_none()) {
   } else if (py::isinstance<py::float_>(alpha) || py::isinstance<py::int_>(alpha)) {
     o.alphas = {alpha.cast<double>()};
   } else {
@@ -184,6 +189,7 @@ FeatureOptions feature_options(const py::object& alpha, const py::object& steps,
     const auto range = alpha.cast<py::sequence>();
     o.alpha_min = finite_number(range[0], "alpha");
     o.alpha_max = finite_number(range[1], "alpha");
+    o.alphas.clear();
   }
   // Fails here, before any geometry, with the library's own message.
   alpha_samples(o);
@@ -274,19 +280,23 @@ std::vector<Feature> intolerable(const FeatureSet& fs, double tau) {
 
 // ---------------------------------------------------------------- entry points
 
-PyDecomposition run_decompose(const py::object& outer, const py::object& holes, const py::object& alpha, double tau,
-                              const std::string& method, const py::object& steps, const std::string& solver,
-                              const std::string& engine, const py::object& alphas, int max_cuts,
-                              const std::string& acd_measure) {
+// The preset's options, then every argument that is not None over them.
+PyDecomposition run_decompose(const py::object& outer, const py::object& holes, const py::object& alpha,
+                              const py::object& tau, const py::object& method, const py::object& steps,
+                              const py::object& solver, const py::object& engine, const py::object& alphas,
+                              const py::object& max_cuts, const py::object& acd_measure, const std::string& preset) {
   PyDecomposition d;
-  require_tau(tau);
-  d.options.method = method_from(method);
-  d.options.features = feature_options(alpha, steps, alphas, engine);
-  d.options.decompose.tau = tau;
-  d.options.decompose.solver = solver_from(solver);
-  d.options.decompose.max_cuts = max_cuts;
-  d.options.acd.tau = tau;
-  d.options.acd.measure = acd_measure_from_name(acd_measure);
+  d.options = preset_options(parse_preset(preset));
+  if (!method.is_none()) d.options.method = method_from(method.cast<std::string>());
+  d.options.features = feature_options(d.options.features, alpha, steps, alphas, engine);
+  if (!tau.is_none()) {
+    const double t = finite_number(tau, "tau");
+    require_tau(t);
+    d.options.decompose.tau = d.options.acd.tau = t;
+  }
+  if (!solver.is_none()) d.options.decompose.solver = solver_from(solver.cast<std::string>());
+  if (!max_cuts.is_none()) d.options.decompose.max_cuts = py::cast<int>(max_cuts);
+  if (!acd_measure.is_none()) d.options.acd.measure = acd_measure_from_name(acd_measure.cast<std::string>());
   d.shape = shape_from(outer, holes);
   py::gil_scoped_release unlocked;
   d.result = decompose(d.shape, d.options);
@@ -298,7 +308,7 @@ PyFeatures run_features(const py::object& outer, const py::object& holes, const 
   PyFeatures f;
   require_tau(tau);
   f.tau = tau;
-  f.options = feature_options(alpha, steps, alphas, engine);
+  f.options = feature_options(FeatureOptions{}, alpha, steps, alphas, py::str(engine));
   f.shape = shape_from(outer, holes);
   py::gil_scoped_release unlocked;
   f.features = features(f.shape, f.options);
@@ -435,6 +445,8 @@ void bind_results(py::module_& m) {
         return d.options.method == Method::Acd ? "acd" : "alpha";
       })
       .def_property_readonly("tau", [](const PyDecomposition& d) { return method_tau(d.options); })
+      .def_property_readonly("preset", [](const PyDecomposition& d) { return to_string(d.options.preset); },
+                             "the preset the options started from: 'paper' or 'natural'")
       .def("json", [](const PyDecomposition& d, const std::string& input, int indent, bool timing) {
             return decomposition_json(input, d.shape, d.result.features, d.options, d.result.decomposition,
                                       d.result.timing, report_options(indent, timing));
@@ -506,13 +518,17 @@ void bind_functions(py::module_& m) {
         py::arg("outer"), py::arg("holes") = no_holes,
         "Snap to the grid, repair, orient (outer CCW, holes CW) and put every ring in canonical order.");
 
-  m.def("decompose", &run_decompose, py::arg("outer"), py::arg("holes") = no_holes,
-        py::arg("alpha") = py::make_tuple(0.05, 1.0), py::arg("tau") = 0.05, py::arg("method") = "alpha",
-        py::arg("steps") = py::none(), py::arg("solver") = "dp", py::arg("engine") = "medial",
-        py::arg("alphas") = py::none(), py::arg("max_cuts") = -1, py::arg("acd_measure") = "sl",
+  m.def("decompose", &run_decompose, py::arg("outer"), py::arg("holes") = no_holes, py::arg("alpha") = py::none(),
+        py::arg("tau") = py::none(), py::arg("method") = py::none(), py::arg("steps") = py::none(),
+        py::arg("solver") = py::none(), py::arg("engine") = py::none(), py::arg("alphas") = py::none(),
+        py::arg("max_cuts") = py::none(), py::arg("acd_measure") = py::none(),
+        py::arg("preset") = to_string(kDefaultPreset),
         "The alpha-decomposition (method='alpha') or the ACD baseline (method='acd') of a polygon.\n\n"
+        "preset: 'paper' (the paper's parameters) or 'natural' (cuts closer to people's); every other\n"
+        "argument left at None takes the preset's value (paper: alpha (0.05, 1) in 8 steps, tau 0.05,\n"
+        "solver 'dp', engine 'medial', max_cuts -1, acd_measure 'sl').\n"
         "outer: N x 2 array (or a Shape from normalize()); holes: list of N x 2 arrays.\n"
-        "alpha: (min, max) sampled geometrically in `steps` samples (None: 8, 0: continuous), or one number;\n"
+        "alpha: (min, max) sampled geometrically in `steps` samples (0: continuous), or one number;\n"
         "alphas: explicit samples, overriding alpha. tau: concavity tolerance, a fraction of D.\n"
         "solver: 'dp' (Eqs. 4-5) or 'exact' (GLPK). engine: 'medial' or 'convolution'.\n"
         "max_cuts: knapsack capacity, -1 = automatic.\n"

@@ -193,3 +193,31 @@ def test_same_report_as_the_cli(name, cli, tmp_path):
     polygons = ad.load(path)
     assert len(polygons) == 1
     assert ad.decompose(*polygons[0]).json(input=str(path), timing=False) == cli_json
+
+
+def test_paper_preset_is_the_default_and_names_no_preset(comb):
+    default = ad.decompose(*comb)
+    paper = ad.decompose(*comb, preset="paper")
+    assert paper.preset == "paper"
+    assert paper.json(timing=False) == default.json(timing=False)
+    assert "preset" not in json.loads(paper.json())["params"]
+
+
+def test_natural_preset_is_named_in_the_report(comb):
+    r = ad.decompose(*comb, preset="natural")
+    assert r.preset == "natural"
+    assert r.check() == ""
+    assert json.loads(r.json())["params"]["preset"] == "natural"
+
+
+def test_explicit_arguments_override_the_preset(comb):
+    for preset in ("paper", "natural"):
+        r = ad.decompose(*comb, preset=preset, tau=0.2, steps=3, engine="convolution", solver="exact")
+        params = json.loads(r.json())["params"]
+        assert (r.tau, params["alpha_steps"], params["engine"], params["solver"]) == (0.2, 3, "convolution", "exact")
+    assert ad.decompose(*comb, preset="paper", method="acd").method == "acd"
+
+
+def test_unknown_preset_is_an_input_error(comb):
+    with pytest.raises(ad.InputError, match="unknown preset 'people'"):
+        ad.decompose(*comb, preset="people")
