@@ -12,13 +12,10 @@ using nlohmann::json;
 
 namespace {
 
+using alphadecomp::testing::run_cli;
 using alphadecomp::testing::slurp;
 using alphadecomp::testing::TempDir;
 using CliRun = alphadecomp::testing::ShellRun;
-
-CliRun run_cli(const std::string& args) {
-  return alphadecomp::testing::run_shell(std::string(ALPHADECOMP_CLI) + " " + args);
-}
 
 const char* kComb =
     "POLYGON ((0 0, 60 0, 60 40, 52 40, 52 10, 44 10, 44 40, 36 40, 36 10, 28 10, 28 40, 20 40, 20 10, 12 10, 12 40, "

@@ -61,6 +61,9 @@ inline ShellRun run_shell(const std::string& cmd) {
   return r;
 }
 
+// The command line under test, run with `args` through the shell.
+inline ShellRun run_cli(const std::string& args) { return run_shell(std::string(ALPHADECOMP_CLI) + " " + args); }
+
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;
