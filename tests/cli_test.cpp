@@ -72,6 +72,15 @@ std::string validate(const json& v, const json& schema, const json& root, const 
         if (auto e = validate(v[key], sub, root, where + "." + key); !e.empty()) return e;
       }
     }
+    if (schema.contains("additionalProperties")) {
+      const json& extra = schema["additionalProperties"];
+      for (const auto& [key, sub] : v.items()) {
+        if (properties.contains(key)) continue;
+        if (extra.is_boolean() && !extra.get<bool>()) return where + ": unexpected key " + key;
+        if (extra.is_object())
+          if (auto e = validate(sub, extra, root, where + "." + key); !e.empty()) return e;
+      }
+    }
   }
   if (v.is_array()) {
     if (schema.contains("minItems") && v.size() < schema["minItems"].get<std::size_t>()) return where + ": too few items";
@@ -177,6 +186,15 @@ TEST(Cli, BridgesFeaturesAndDecomposeMatchTheirSchemas) {
   const json j = json::parse(d.out);
   EXPECT_GE(j["components"].size(), 4u) << "a comb with 4 teeth";
   EXPECT_TRUE(j.contains("timing_ms"));
+}
+
+TEST(Cli, EvalMatchesItsSchema) {
+  TempDir t;
+  const fs::path out = t.path() / "eval.json";
+  const std::string split = (fs::path(ALPHADECOMP_TEST_DATA) / "eval").string();
+  const CliRun r = run_cli("eval --dataset " + split + " --method alpha,acd -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  expect_schema(slurp(out), "eval.schema.json");
 }
 
 TEST(Cli, DecomposeIsByteIdenticalAcrossRuns) {
