@@ -255,7 +255,10 @@ void add_batch(CLI::App& app, Action& action) {
         bo.options.method = method_from(method);
         FolderRun run = run_folder(inputs, bo, *args, dir / method, method + "/");
         code = worst(code, run.code);
-        columns.push_back({method == "acd" ? "ACD (" + args->method.acd_measure + ")" : "α-decomposition",
+        const std::string alpha = bo.options.preset == Preset::Paper
+                                      ? "α-decomposition"
+                                      : std::string("α-decomposition (") + to_string(bo.options.preset) + ")";
+        columns.push_back({method == "acd" ? "ACD (" + args->method.acd_measure + ")" : alpha,
                            std::move(run.gallery)});
         if (g_interrupted.load()) break;
       }
