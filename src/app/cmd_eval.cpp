@@ -49,7 +49,7 @@ void add_eval(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("-o,--output", args->out, "JSON report (gt_eval's layout), - for stdout")->required();
   cmd->add_option("--html", args->html, "Gallery: every scored shape sorted by RI, worst first");
-  cmd->add_option("--sort", args->sort, "Method whose RI sorts the gallery (default: the last decomposition)");
+  cmd->add_option("--sort", args->sort, "Method whose RI sorts the gallery (default: the last alpha-decomposition preset)");
   cmd->add_option("--parts", args->parts,
                   "Also write each decomposition to DIR/<method>/<shape>.json (gt_eval reads these as candidates)");
   cmd->add_option("-j,--jobs", args->jobs, "Threads")->check(CLI::Range(1, 1024))->capture_default_str();
