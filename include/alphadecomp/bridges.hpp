@@ -81,6 +81,13 @@ std::vector<std::vector<int>> enclosing_bridges(const MedialAxis& axis, double a
 // alpha-convolution whose alpha-circle is empty. Same canonical order.
 std::vector<AlphaBridge> convolution_bridges(const Shape& shape, double alpha);
 
+// The bridges at each of `alphas` from the medial engine: bit for bit those of
+// bridges(*medial_axis(shape), alpha) for each alpha, from a Voronoi diagram
+// of only the sites of P that bridges at the smallest alpha can touch when
+// that is safe, of all of P otherwise (docs/algorithm.md, "The reduced
+// diagram"). Throws as medial_axis() and bridges() do.
+std::vector<std::vector<AlphaBridge>> medial_bridges(const Shape& shape, const std::vector<double>& alphas);
+
 // Either engine behind one call.
 std::vector<AlphaBridge> bridges(const Shape& shape, double alpha, Engine engine = Engine::Medial);
 

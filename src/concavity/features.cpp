@@ -83,6 +83,10 @@ bool continuous(const FeatureOptions& options) { return options.alphas.empty() &
 SampledBridges sample_bridges(const Shape& shape, const FeatureOptions& options) {
   SampledBridges out;
   out.alphas = alpha_samples(options);
+  if (options.engine == Engine::Medial && !continuous(options)) {
+    out.bridges = medial_bridges(shape, out.alphas);
+    return out;
+  }
   MedialAxisPtr axis;
   if (options.engine == Engine::Medial || continuous(options)) axis = medial_axis(shape);
   if (continuous(options)) out.alphas = continuous_samples(out.alphas.front(), out.alphas.back(), *axis);

@@ -80,6 +80,47 @@ double clearance_at(const AxisEdge& e, double t);
 // The point x(t) on e, in grid units.
 void position_at(const AxisEdge& e, double t, double& x, double& y);
 
+using Rings = std::vector<std::vector<IPoint>>;
+
+// The integer coordinates Boost sees: x - min_x + offset (load_rings() says why).
+struct Frame {
+  std::int64_t min_x = 0, min_y = 0, offset = 0;
+  [[nodiscard]] int boost_x(const IPoint& p) const { return static_cast<int>(p.x - min_x + offset); }
+  [[nodiscard]] int boost_y(const IPoint& p) const { return static_cast<int>(p.y - min_y + offset); }
+  // A Voronoi vertex in grid units. Vertices within the extent of P have
+  // Boost coordinates within a factor of two of the offset, so subtracting it
+  // is exact (Sterbenz) and only the final addition rounds.
+  [[nodiscard]] double grid_x(double bx) const {
+    return (bx - static_cast<double>(offset)) + static_cast<double>(min_x);
+  }
+  [[nodiscard]] double grid_y(double by) const {
+    return (by - static_cast<double>(offset)) + static_cast<double>(min_y);
+  }
+};
+
+// P's boundaries on the grid, and the frame of P's bounding box. Throws
+// InputError for a boundary of fewer than 3 vertices, GeometryError for an
+// extent of 2^28 grid units or more.
+Frame load_rings(const Shape& shape, Rings& rings);
+
+// A primary Voronoi edge as fill_edge() reads it: the sites on its left and
+// right, and its start and end vertices in grid units (absent at infinity).
+struct EdgeEnds {
+  SiteRef left;
+  SiteRef right;
+  bool has_start = false;
+  bool has_end = false;
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// The closed form of the edge (AxisEdge's parameters, t_root at the start
+// and t_leaf at the end). Leaves root_vertex and leaf_vertex alone. Throws
+// GeometryError for an infinite edge of a segment site.
+void fill_edge(const Rings& rings, const EdgeEnds& ends, AxisEdge& out);
+
+// Distance from (x, y) to a site, in grid units.
+double site_distance(const Rings& rings, const SiteRef& s, double x, double y);
+
 }  // namespace medial
 
 }  // namespace alphadecomp

@@ -19,28 +19,6 @@ namespace alphadecomp {
 
 void MedialAxisDeleter::operator()(MedialAxis* m) const { delete m; }
 
-namespace medial {
-
-double clearance_at(const AxisEdge& e, double t) {
-  switch (e.arc) {
-    case Arc::PointPoint: return std::sqrt(t * t + e.h * e.h);
-    case Arc::PointSegment: return (t * t + e.h * e.h) / (2 * e.h);
-    case Arc::SegmentSegment: break;
-  }
-  return e.c0 + e.slope * t;
-}
-
-void position_at(const AxisEdge& e, double t, double& x, double& y) {
-  x = e.ox + t * e.ux;
-  y = e.oy + t * e.uy;
-  if (e.arc == Arc::PointSegment) {
-    const double lift = (t * t + e.h * e.h) / (2 * e.h);
-    x += lift * e.nx;
-    y += lift * e.ny;
-  }
-}
-
-}  // namespace medial
 
 namespace {
 
@@ -53,7 +31,6 @@ using Diagram = bp::voronoi_diagram<double>;
 using VEdge = Diagram::edge_type;
 using VCell = Diagram::cell_type;
 using VVertex = Diagram::vertex_type;
-using medial::Arc;
 using medial::AxisEdge;
 using medial::SiteRef;
 
@@ -102,38 +79,7 @@ class Builder {
 
  private:
   // ------------------------------------------------------------ input
-  void load_rings() {
-    const Polygon& p = shape_.polygon;
-    axis_.rings.resize(p.boundary_count());
-    std::int64_t min_x = std::numeric_limits<std::int64_t>::max(), min_y = min_x;
-    std::int64_t max_x = std::numeric_limits<std::int64_t>::min(), max_y = max_x;
-    for (std::size_t k = 0; k < p.boundary_count(); ++k) {
-      const Ring& ring = p.boundary(k);
-      if (ring.size() < 3) throw InputError("boundary with fewer than 3 vertices", {}, 0, static_cast<int>(k));
-      auto& g = axis_.rings[k];
-      g.reserve(ring.size());
-      for (const Point& q : ring) {
-        const IPoint ip = to_grid(shape_.grid, q);
-        min_x = std::min(min_x, ip.x);
-        min_y = std::min(min_y, ip.y);
-        max_x = std::max(max_x, ip.x);
-        max_y = std::max(max_y, ip.y);
-        g.push_back(ip);
-      }
-    }
-    // Boost sees x - min_x + O. O, a power of two >= 4 * extent, puts every
-    // coordinate in [O, 1.25 O]: no Voronoi vertex lies near 0, where Boost's
-    // relative error bounds fail most often. An extent below
-    // 2^28 keeps O + extent below 2^31, and normalize() gives at most 2^27.
-    constexpr std::int64_t kMaxExtent = std::int64_t{1} << 28;
-    const std::int64_t extent = std::max({max_x - min_x, max_y - min_y, std::int64_t{1}});
-    if (extent >= kMaxExtent) throw GeometryError("polygon spans 2^28 grid units or more; normalize() it first");
-    std::int64_t offset = 1;
-    while (offset < 4 * extent) offset *= 2;
-    offset_ = offset;
-    min_x_ = min_x;
-    min_y_ = min_y;
-  }
+  void load_rings() { frame_ = medial::load_rings(shape_, axis_.rings); }
 
   void feed_builder() {
     VoronoiBuilder builder;
@@ -143,24 +89,15 @@ class Builder {
       for (int i = 0; i < n; ++i) {
         const IPoint& a = g[i];
         const IPoint& b = g[(i + 1) % n];
-        builder.insert_segment(boost_x(a), boost_y(a), boost_x(b), boost_y(b));
+        builder.insert_segment(frame_.boost_x(a), frame_.boost_y(a), frame_.boost_x(b), frame_.boost_y(b));
         segment_site_.push_back({static_cast<int>(k), i, false});
       }
     }
     builder.construct(&vd_);
   }
 
-  int boost_x(const IPoint& p) const { return static_cast<int>(p.x - min_x_ + offset_); }
-  int boost_y(const IPoint& p) const { return static_cast<int>(p.y - min_y_ + offset_); }
-  // A Voronoi vertex in grid units. Vertices within the extent of P have
-  // Boost coordinates within a factor of two of the offset, so subtracting it
-  // is exact (Sterbenz) and only the final addition rounds.
-  double grid_x(const VVertex& v) const {
-    return (v.x() - static_cast<double>(offset_)) + static_cast<double>(min_x_);
-  }
-  double grid_y(const VVertex& v) const {
-    return (v.y() - static_cast<double>(offset_)) + static_cast<double>(min_y_);
-  }
+  double grid_x(const VVertex& v) const { return frame_.grid_x(v.x()); }
+  double grid_y(const VVertex& v) const { return frame_.grid_y(v.y()); }
 
   // ------------------------------------------------------------ indexing
   std::size_t id(const VEdge* e) const { return static_cast<std::size_t>(e - vd_.edges().data()); }
@@ -271,24 +208,11 @@ class Builder {
     const int n = static_cast<int>(vertex_ptr_.size());
     v->color(static_cast<std::size_t>(n) + 1);
     vertex_ptr_.push_back(v);
-    axis_.vertex_clearance.push_back(site_distance(site(v->incident_edge()->cell()), grid_x(*v), grid_y(*v)));
+    axis_.vertex_clearance.push_back(
+        medial::site_distance(axis_.rings, site(v->incident_edge()->cell()), grid_x(*v), grid_y(*v)));
     axis_.vertex_parent.push_back(-1);
     vertex_done_.push_back(0);
     return n;
-  }
-
-  double site_distance(const SiteRef& s, double x, double y) const {
-    if (s.point) {
-      const IPoint& p = vertex(s.boundary, s.index);
-      return std::hypot(x - static_cast<double>(p.x), y - static_cast<double>(p.y));
-    }
-    const IPoint& a = vertex(s.boundary, s.index);
-    const IPoint& b = vertex(s.boundary, (s.index + 1) % ring_size(s.boundary));
-    const double ax = static_cast<double>(a.x), ay = static_cast<double>(a.y);
-    const double dx = static_cast<double>(b.x) - ax, dy = static_cast<double>(b.y) - ay;
-    double t = ((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy);
-    t = std::clamp(t, 0.0, 1.0);
-    return std::hypot(x - (ax + t * dx), y - (ay + t * dy));
   }
 
   // The medial axis of the complement is the primary part of the diagram there.
@@ -411,104 +335,26 @@ class Builder {
   // ------------------------------------------------------------ closed forms
   void fill_geometry() {
     axis_.edges.resize(axis_half_.size());
-    for (std::size_t a = 0; a < axis_half_.size(); ++a) fill_edge(*axis_half_[a], axis_.edges[a]);
-  }
-
-  void fill_edge(const VEdge& e, AxisEdge& out) {
-    out.left = site(e.cell());
-    out.right = site(e.twin()->cell());
-    out.root_vertex = e.vertex0() ? axis_vertex(e.vertex0()) : -1;
-    out.leaf_vertex = e.vertex1() ? axis_vertex(e.vertex1()) : -1;
-    if (out.left.point && out.right.point) fill_point_point(e, out);
-    else if (out.left.point || out.right.point) fill_point_segment(e, out);
-    else fill_segment_segment(e, out);
-  }
-
-  void fill_point_point(const VEdge& e, AxisEdge& out) const {
-    out.arc = Arc::PointPoint;
-    const IPoint& p = vertex(out.left.boundary, out.left.index);
-    const IPoint& q = vertex(out.right.boundary, out.right.index);
-    const double wx = static_cast<double>(p.x - q.x), wy = static_cast<double>(p.y - q.y);
-    const double len = std::hypot(wx, wy);
-    out.ox = (static_cast<double>(p.x) + static_cast<double>(q.x)) / 2;
-    out.oy = (static_cast<double>(p.y) + static_cast<double>(q.y)) / 2;
-    // The direction with the left site on the left: the half-edge's direction.
-    out.ux = wy / len;
-    out.uy = -wx / len;
-    out.h = len / 2;
-    out.t_root = e.vertex0() ? param(out, *e.vertex0()) : -kInf;
-    out.t_leaf = e.vertex1() ? param(out, *e.vertex1()) : kInf;
-    set_range_with_turning_point(out);
-  }
-
-  void fill_point_segment(const VEdge& e, AxisEdge& out) const {
-    out.arc = Arc::PointSegment;
-    if (e.is_infinite()) throw GeometryError("medial axis: infinite parabolic Voronoi edge");
-    const SiteRef& focus = out.left.point ? out.left : out.right;
-    const SiteRef& directrix = out.left.point ? out.right : out.left;
-    const IPoint& f = vertex(focus.boundary, focus.index);
-    const IPoint& a = vertex(directrix.boundary, directrix.index);
-    const IPoint& b = vertex(directrix.boundary, (directrix.index + 1) % ring_size(directrix.boundary));
-    const double dx = static_cast<double>(b.x - a.x), dy = static_cast<double>(b.y - a.y);
-    const double len = std::hypot(dx, dy);
-    out.ux = dx / len;
-    out.uy = dy / len;
-    const double fx = static_cast<double>(f.x - a.x), fy = static_cast<double>(f.y - a.y);
-    const double along = fx * out.ux + fy * out.uy;
-    // Exact sign of the focus side, then its distance.
-    const std::int64_t side = (b.x - a.x) * (f.y - a.y) - (b.y - a.y) * (f.x - a.x);
-    out.nx = side > 0 ? -out.uy : out.uy;
-    out.ny = side > 0 ? out.ux : -out.ux;
-    out.h = std::abs(static_cast<double>(side)) / len;
-    out.ox = static_cast<double>(a.x) + along * out.ux;
-    out.oy = static_cast<double>(a.y) + along * out.uy;
-    out.t_root = param(out, *e.vertex0());
-    out.t_leaf = param(out, *e.vertex1());
-    set_range_with_turning_point(out);
-  }
-
-  void fill_segment_segment(const VEdge& e, AxisEdge& out) const {
-    out.arc = Arc::SegmentSegment;
-    if (e.is_infinite()) throw GeometryError("medial axis: infinite Voronoi edge between two edges of P");
-    const VVertex& v0 = *e.vertex0();
-    const VVertex& v1 = *e.vertex1();
-    const double x0 = grid_x(v0), y0 = grid_y(v0), x1 = grid_x(v1), y1 = grid_y(v1);
-    const double dx = x1 - x0, dy = y1 - y0;
-    const double len = std::hypot(dx, dy);
-    out.ox = x0;
-    out.oy = y0;
-    out.ux = len > 0 ? dx / len : 0;
-    out.uy = len > 0 ? dy / len : 0;
-    // Along a bisector of two lines the distance to either line is affine, so
-    // interpolating the end clearances is exact.
-    const double c1 = line_distance(out.left, x1, y1);
-    out.c0 = line_distance(out.left, x0, y0);
-    out.slope = len > 0 ? (c1 - out.c0) / len : 0;
-    out.t_root = 0;
-    out.t_leaf = len;
-    out.cmin = std::min(out.c0, c1);
-    out.cmax = std::max(out.c0, c1);
-  }
-
-  double line_distance(const SiteRef& s, double x, double y) const {
-    const IPoint& a = vertex(s.boundary, s.index);
-    const IPoint& b = vertex(s.boundary, (s.index + 1) % ring_size(s.boundary));
-    const double dx = static_cast<double>(b.x - a.x), dy = static_cast<double>(b.y - a.y);
-    return std::abs(dx * (y - static_cast<double>(a.y)) - dy * (x - static_cast<double>(a.x))) / std::hypot(dx, dy);
-  }
-
-  double param(const AxisEdge& out, const VVertex& v) const {
-    return (grid_x(v) - out.ox) * out.ux + (grid_y(v) - out.oy) * out.uy;
-  }
-
-  // PointPoint and PointSegment clearances are convex in t with their minimum
-  // at t = 0.
-  static void set_range_with_turning_point(AxisEdge& out) {
-    const double c_root = medial::clearance_at(out, out.t_root);
-    const double c_leaf = medial::clearance_at(out, out.t_leaf);
-    const double lo = std::min(out.t_root, out.t_leaf), hi = std::max(out.t_root, out.t_leaf);
-    out.cmin = (lo < 0 && 0 < hi) ? medial::clearance_at(out, 0) : std::min(c_root, c_leaf);
-    out.cmax = std::max(c_root, c_leaf);
+    for (std::size_t a = 0; a < axis_half_.size(); ++a) {
+      const VEdge& e = *axis_half_[a];
+      AxisEdge& out = axis_.edges[a];
+      out.root_vertex = e.vertex0() ? axis_vertex(e.vertex0()) : -1;
+      out.leaf_vertex = e.vertex1() ? axis_vertex(e.vertex1()) : -1;
+      medial::EdgeEnds ends;
+      ends.left = site(e.cell());
+      ends.right = site(e.twin()->cell());
+      if (e.vertex0()) {
+        ends.has_start = true;
+        ends.x0 = grid_x(*e.vertex0());
+        ends.y0 = grid_y(*e.vertex0());
+      }
+      if (e.vertex1()) {
+        ends.has_end = true;
+        ends.x1 = grid_x(*e.vertex1());
+        ends.y1 = grid_y(*e.vertex1());
+      }
+      medial::fill_edge(axis_.rings, ends, out);
+    }
   }
 
   void build_index() {
@@ -524,7 +370,7 @@ class Builder {
 
   const Shape& shape_;
   MedialAxis& axis_;
-  std::int64_t offset_ = 0, min_x_ = 0, min_y_ = 0;
+  medial::Frame frame_;
   std::vector<SiteRef> segment_site_;
   Diagram vd_;
   std::vector<SiteRef> cell_site_;

@@ -6,34 +6,18 @@
 
 #include "alphadecomp/errors.hpp"
 #include "medial/axis.hpp"
+#include "medial/query.hpp"
 
 namespace alphadecomp {
 
-namespace {
+namespace medial {
 
-using medial::Arc;
-using medial::AxisEdge;
-using medial::SiteRef;
-
-// A point of the axis at the query clearance: edge, which root of the
-// clearance equation (0: the smaller t or the only one, 1: the larger), and t.
-struct Crossing {
-  int edge = 0;
-  int which = 0;
-  double t = 0;
-};
-
-double grid_radius(const MedialAxis& axis, double alpha) {
+double grid_radius(double diameter, const Grid& grid, double alpha) {
   if (!std::isfinite(alpha) || alpha <= 0) throw InputError("alpha must be a positive number");
-  return alpha * axis.diameter / 2 * axis.grid.scale;
+  return alpha * diameter / 2 * grid.scale;
 }
 
-// A solution of c(t) = r on an edge; `which` tells the two roots of a convex
-// clearance apart (0: -tau or the only root of an affine one, 1: +tau).
-struct Root {
-  double t = 0;
-  int which = 0;
-};
+namespace {
 
 // on_edge() with the ends decided up to rounding: a solution within a
 // billionth of r of an end vertex is at that vertex, so it is excluded at the
@@ -48,8 +32,8 @@ bool on_edge_at(const AxisEdge& e, double t, double r) {
   return medial::on_edge(e, t);
 }
 
-// Solutions of c(t) = r on the edge, at most two (c is convex or affine in t),
-// in ascending t.
+}  // namespace
+
 int solve(const AxisEdge& e, double r, Root roots[2]) {
   double disc = 0;
   switch (e.arc) {
@@ -71,6 +55,8 @@ int solve(const AxisEdge& e, double r, Root roots[2]) {
   return n;
 }
 
+namespace {
+
 void crossings_at(const MedialAxis& axis, double r, std::vector<Crossing>& out) {
   std::vector<int> hits;
   axis.index.stab(r, hits);
@@ -87,7 +73,7 @@ Point to_user(const Grid& g, double x, double y) { return {g.origin_x + x / g.sc
 
 // The tangent point on one site and the source it names: a segment site whose
 // closest point is an endpoint names that vertex.
-void tangent(const MedialAxis& axis, const SiteRef& s, double x, double y, Point& at, Source& source) {
+void tangent(const BridgeContext& axis, const SiteRef& s, double x, double y, Point& at, Source& source) {
   const Ring& ring = axis.polygon.boundary(static_cast<std::size_t>(s.boundary));
   const int n = static_cast<int>(ring.size());
   source.boundary = s.boundary;
@@ -113,10 +99,11 @@ void tangent(const MedialAxis& axis, const SiteRef& s, double x, double y, Point
   at = to_user(axis.grid, ax + lambda * dx, ay + lambda * dy);
 }
 
-AlphaBridge make_bridge(const MedialAxis& axis, const Crossing& c) {
-  const AxisEdge& e = axis.edges[c.edge];
+}  // namespace
+
+AlphaBridge make_bridge(const BridgeContext& axis, const AxisEdge& e, double t) {
   double x = 0, y = 0;
-  medial::position_at(e, c.t, x, y);
+  position_at(e, t, x, y);
   AlphaBridge b;
   b.center = to_user(axis.grid, x, y);
   tangent(axis, e.left, x, y, b.a, b.source_a);
@@ -128,6 +115,8 @@ AlphaBridge make_bridge(const MedialAxis& axis, const Crossing& c) {
   return b;
 }
 
+namespace {
+
 bool canonical_less(const AlphaBridge& p, const AlphaBridge& q) {
   if (p.pocket.boundary != q.pocket.boundary) return p.pocket.boundary < q.pocket.boundary;
   if (p.pocket.first != q.pocket.first) return p.pocket.first < q.pocket.first;
@@ -136,30 +125,37 @@ bool canonical_less(const AlphaBridge& p, const AlphaBridge& q) {
   return p.center.y < q.center.y;
 }
 
+}  // namespace
+
+std::vector<int> canonical_order(double diameter, std::vector<AlphaBridge>& made) {
+  // Both engines drop a bridge whose tangent points coincide to 1e-8 D in x
+  // and y (a nearly flat reflex vertex): it closes off no measurable pocket.
+  const double degenerate = 1e-8 * diameter;
+  std::vector<int> order;
+  order.reserve(made.size());
+  for (std::size_t i = 0; i < made.size(); ++i) {
+    const AlphaBridge& b = made[i];
+    if (std::abs(b.a.x - b.b.x) <= degenerate && std::abs(b.a.y - b.b.y) <= degenerate) continue;
+    order.push_back(static_cast<int>(i));
+  }
+  std::sort(order.begin(), order.end(), [&](int i, int j) { return canonical_less(made[i], made[j]); });
+  return order;
+}
+
+namespace {
+
 // Bridges at alpha in canonical order, with the crossing each came from.
 void sorted_bridges(const MedialAxis& axis, double alpha, std::vector<AlphaBridge>& bridges,
                     std::vector<Crossing>& crossings) {
   std::vector<Crossing> raw;
-  crossings_at(axis, grid_radius(axis, alpha), raw);
-  // Both engines drop a bridge whose tangent points coincide to 1e-8 D in x
-  // and y (a nearly flat reflex vertex): it closes off no measurable pocket.
-  const double degenerate = 1e-8 * axis.diameter;
+  crossings_at(axis, grid_radius(axis.diameter, axis.grid, alpha), raw);
+  const BridgeContext context{axis.polygon, axis.rings, axis.grid};
   std::vector<AlphaBridge> made;
   made.reserve(raw.size());
-  std::size_t kept = 0;
-  for (const Crossing& c : raw) {
-    AlphaBridge b = make_bridge(axis, c);
-    if (std::abs(b.a.x - b.b.x) <= degenerate && std::abs(b.a.y - b.b.y) <= degenerate) continue;
-    made.push_back(b);
-    raw[kept++] = c;
-  }
-  raw.resize(kept);
-  std::vector<int> order(raw.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(), [&](int i, int j) { return canonical_less(made[i], made[j]); });
+  for (const Crossing& c : raw) made.push_back(make_bridge(context, axis.edges[c.edge], c.t));
   bridges.clear();
   crossings.clear();
-  for (int i : order) {
+  for (int i : canonical_order(axis.diameter, made)) {
     bridges.push_back(made[i]);
     crossings.push_back(raw[i]);
   }
@@ -172,10 +168,17 @@ bool towards_root(const AxisEdge& e, double from, double s) {
 
 }  // namespace
 
+}  // namespace medial
+
+using medial::Arc;
+using medial::AxisEdge;
+using medial::Crossing;
+using medial::Root;
+
 std::vector<AlphaBridge> bridges(const MedialAxis& axis, double alpha) {
   std::vector<AlphaBridge> out;
   std::vector<Crossing> crossings;
-  sorted_bridges(axis, alpha, out, crossings);
+  medial::sorted_bridges(axis, alpha, out, crossings);
   return out;
 }
 
@@ -201,13 +204,13 @@ std::vector<std::vector<int>> enclosing_bridges(const MedialAxis& axis, double a
   if (!(alpha2 > alpha)) throw InputError("enclosing_bridges needs alpha2 > alpha");
   std::vector<AlphaBridge> low, high;
   std::vector<Crossing> low_x, high_x;
-  sorted_bridges(axis, alpha, low, low_x);
-  sorted_bridges(axis, alpha2, high, high_x);
+  medial::sorted_bridges(axis, alpha, low, low_x);
+  medial::sorted_bridges(axis, alpha2, high, high_x);
   std::vector<int> slot(2 * axis.edges.size(), -1);
   for (std::size_t i = 0; i < high_x.size(); ++i)
     slot[2 * static_cast<std::size_t>(high_x[i].edge) + static_cast<std::size_t>(high_x[i].which)] = static_cast<int>(i);
 
-  const double r2 = grid_radius(axis, alpha2);
+  const double r2 = medial::grid_radius(axis.diameter, axis.grid, alpha2);
   std::vector<std::vector<int>> out(low.size());
   for (std::size_t i = 0; i < low_x.size(); ++i) {
     // Every axis point between x and the root closes off a pocket that
@@ -222,7 +225,7 @@ std::vector<std::vector<int>> enclosing_bridges(const MedialAxis& axis, double a
       const bool down = e.t_root < e.t_leaf;
       for (int k = 0; k < n; ++k) {
         const Root& root = roots[down ? n - 1 - k : k];
-        if (first_edge && !towards_root(e, low_x[i].t, root.t)) continue;
+        if (first_edge && !medial::towards_root(e, low_x[i].t, root.t)) continue;
         const int s = slot[2 * static_cast<std::size_t>(edge) + static_cast<std::size_t>(root.which)];
         if (s >= 0) out[i].push_back(s);
       }
