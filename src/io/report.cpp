@@ -5,163 +5,259 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <functional>
+
+#include "io/json_out.hpp"
 
 namespace alphadecomp {
 namespace {
+using io_detail::JsonOut;
 using nlohmann::json;
 
-json point(Point p) { return json::array({p.x, p.y}); }
+// Members are written in ascending order of their names (JsonOut checks):
+// the order nlohmann's objects, and so the schema in docs/formats.md, use.
 
-json ring(const Ring& r) {
-  json out = json::array();
-  for (const Point& p : r) out.push_back(point(p));
-  return out;
+void point(JsonOut& w, Point p) { w.point(p.x, p.y); }
+
+void ring(JsonOut& w, const Ring& r) {
+  w.begin_array();
+  for (const Point& p : r) point(w, p);
+  w.end_array();
 }
 
-json polygon(const Polygon& p) {
-  json holes = json::array();
-  for (const Ring& h : p.holes) holes.push_back(ring(h));
-  return {{"outer", ring(p.outer)}, {"holes", holes}};
+void polygon(JsonOut& w, const Polygon& p) {
+  w.begin_object().key("holes").begin_array();
+  for (const Ring& h : p.holes) ring(w, h);
+  w.end_array().key("outer");
+  ring(w, p.outer);
+  w.end_object();
 }
 
-std::string dump(const json& j, const ReportOptions& options) { return j.dump(options.indent) + "\n"; }
+std::string finish(JsonOut& w) { return w.take_line(); }
 
 const char* engine_name(Engine e) { return e == Engine::Medial ? "medial" : "convolution"; }
 
-json source(const Source& s) {
-  return {{"kind", s.kind == Source::Kind::Vertex ? "vertex" : "edge"}, {"boundary", s.boundary}, {"index", s.index}};
+void source(JsonOut& w, const Source& s) {
+  w.begin_object()
+      .key("boundary")
+      .value(s.boundary)
+      .key("index")
+      .value(s.index)
+      .key("kind")
+      .plain(s.kind == Source::Kind::Vertex ? "vertex" : "edge")
+      .end_object();
 }
 
-// JSON has no infinity: a survivor's death is null.
-json alpha_or_null(double a) { return std::isfinite(a) ? json(a) : json(nullptr); }
-
-json minima(const Shape& shape, const FeatureSet& features, double tau) {
-  json out = json::array();
+void minima(JsonOut& w, const FeatureSet& features, double tau) {
+  w.begin_array();
   for (std::size_t i = 0; i < features.features.size(); ++i) {
     const Feature& f = features.features[i];
-    out.push_back({{"id", i},
-                   {"boundary", f.vertex.boundary},
-                   {"vertex", f.vertex.index},
-                   {"x", f.point.x},
-                   {"y", f.point.y},
-                   {"concavity", f.concavity},
-                   {"alpha_birth", f.alpha_birth},
-                   {"alpha_death", alpha_or_null(f.alpha_death)},
-                   {"parent", f.parent},
-                   {"intolerable", f.concavity > tau}});
+    w.begin_object().key("alpha_birth").value(f.alpha_birth).key("alpha_death");
+    // JSON has no infinity: a survivor's death is null.
+    if (std::isfinite(f.alpha_death)) w.value(f.alpha_death);
+    else w.null();
+    w.key("boundary")
+        .value(f.vertex.boundary)
+        .key("concavity")
+        .value(f.concavity)
+        .key("id")
+        .value(i)
+        .key("intolerable")
+        .value(f.concavity > tau)
+        .key("parent")
+        .value(f.parent)
+        .key("vertex")
+        .value(f.vertex.index)
+        .key("x")
+        .value(f.point.x)
+        .key("y")
+        .value(f.point.y)
+        .end_object();
   }
-  return out;
+  w.end_array();
 }
 
-json alpha_params(const FeatureSet& features, const FeatureOptions& o) {
-  return {{"alphas", features.alphas},
-          {"alpha_min", o.alpha_min},
-          {"alpha_max", o.alpha_max},
-          {"alpha_steps", o.alphas.empty() ? o.alpha_steps : static_cast<int>(o.alphas.size())},
-          {"engine", engine_name(o.engine)}};
+// The members diameter, holes and input of the features and decomposition reports.
+void shape_members(JsonOut& w, const std::string& input, const Shape& shape) {
+  w.key("diameter").value(shape.diameter).key("holes").value(shape.polygon.holes.size()).key("input").string(input);
+}
+
+// The members of "params" from alpha_max to engine, for the alpha method and features.
+void alpha_params(JsonOut& w, const FeatureSet& features, const FeatureOptions& o) {
+  w.key("alpha_max").value(o.alpha_max).key("alpha_min").value(o.alpha_min);
+  w.key("alpha_steps").value(o.alphas.empty() ? o.alpha_steps : static_cast<int>(o.alphas.size()));
+  w.key("alphas").begin_array();
+  for (double a : features.alphas) w.value(a);
+  w.end_array().key("engine").plain(engine_name(o.engine));
 }
 }  // namespace
 
 std::string info_json(const std::string& input, const Shape& shape, std::size_t input_vertices,
                       std::size_t polygons_in_file, const ReportOptions& options) {
   const Polygon& p = shape.polygon;
-  const json j = {{"input", input},
-                  {"polygons", polygons_in_file},
-                  {"input_vertices", input_vertices},
-                  {"vertices", p.vertex_count()},
-                  {"holes", p.holes.size()},
-                  {"area", area(p)},
-                  {"diameter", shape.diameter},
-                  {"mec", {{"center", point(shape.mec.center)}, {"radius", shape.mec.radius}}},
-                  {"reflex_vertices", reflex_vertex_count(p)}};
-  return dump(j, options);
+  JsonOut w(options.indent);
+  w.begin_object()
+      .key("area")
+      .value(area(p))
+      .key("diameter")
+      .value(shape.diameter)
+      .key("holes")
+      .value(p.holes.size())
+      .key("input")
+      .string(input)
+      .key("input_vertices")
+      .value(input_vertices)
+      .key("mec")
+      .begin_object()
+      .key("center");
+  point(w, shape.mec.center);
+  w.key("radius")
+      .value(shape.mec.radius)
+      .end_object()
+      .key("polygons")
+      .value(polygons_in_file)
+      .key("reflex_vertices")
+      .value(reflex_vertex_count(p))
+      .key("vertices")
+      .value(p.vertex_count())
+      .end_object();
+  return finish(w);
 }
 
 std::string bridges_json(const Shape& shape, double alpha, Engine engine, const std::vector<AlphaBridge>& bridges,
                          const ReportOptions& options) {
-  json list = json::array();
+  JsonOut w(options.indent);
+  w.begin_object().key("alpha").value(alpha).key("bridges").begin_array();
   for (const AlphaBridge& b : bridges) {
-    list.push_back({{"center", point(b.center)},
-                    {"a", point(b.a)},
-                    {"b", point(b.b)},
-                    {"source_a", source(b.source_a)},
-                    {"source_b", source(b.source_b)},
-                    {"pocket", {{"boundary", b.pocket.boundary}, {"first", b.pocket.first}, {"last", b.pocket.last}}}});
+    w.begin_object().key("a");
+    point(w, b.a);
+    w.key("b");
+    point(w, b.b);
+    w.key("center");
+    point(w, b.center);
+    w.key("pocket")
+        .begin_object()
+        .key("boundary")
+        .value(b.pocket.boundary)
+        .key("first")
+        .value(b.pocket.first)
+        .key("last")
+        .value(b.pocket.last)
+        .end_object()
+        .key("source_a");
+    source(w, b.source_a);
+    w.key("source_b");
+    source(w, b.source_b);
+    w.end_object();
   }
-  const json j = {{"alpha", alpha},
-                  {"radius", alpha * shape.diameter / 2},
-                  {"diameter", shape.diameter},
-                  {"engine", engine_name(engine)},
-                  {"bridges", list}};
-  return dump(j, options);
+  w.end_array()
+      .key("diameter")
+      .value(shape.diameter)
+      .key("engine")
+      .plain(engine_name(engine))
+      .key("radius")
+      .value(alpha * shape.diameter / 2)
+      .end_object();
+  return finish(w);
 }
 
 std::string features_json(const std::string& input, const Shape& shape, const FeatureSet& features,
                           const FeatureOptions& feature_options, double tau, const ReportOptions& options) {
-  json params = alpha_params(features, feature_options);
-  params["tau"] = tau;
-  const json j = {{"input", input},
-                  {"vertices", shape.polygon.vertex_count()},
-                  {"holes", shape.polygon.holes.size()},
-                  {"diameter", shape.diameter},
-                  {"params", params},
-                  {"pocket_minima", minima(shape, features, tau)}};
-  return dump(j, options);
+  JsonOut w(options.indent);
+  w.begin_object();
+  shape_members(w, input, shape);
+  w.key("params").begin_object();
+  alpha_params(w, features, feature_options);
+  w.key("tau").value(tau).end_object().key("pocket_minima");
+  minima(w, features, tau);
+  w.key("vertices").value(shape.polygon.vertex_count()).end_object();
+  return finish(w);
 }
 
 namespace {
-json decomposition_object(const std::string& input, const Shape& shape, const FeatureSet& features, json params,
-                          double tau, const Decomposition& d, const Timings& timing, const ReportOptions& options) {
-  json cuts = json::array();
+std::string decomposition_text(const std::string& input, const Shape& shape, const FeatureSet& features,
+                               const std::function<void(JsonOut&)>& params, double tau, const Decomposition& d,
+                               const Timings& timing, const ReportOptions& options) {
+  JsonOut w(options.indent);
+  // About 70 bytes a coordinate pair and 400 a pocket minimum, indented.
+  w.reserve(70 * (shape.polygon.vertex_count() + 2 * d.cuts.size()) + 400 * features.features.size() + 4096);
+  w.begin_object().key("components").begin_array();
+  for (const Polygon& c : d.components) polygon(w, c);
+  w.end_array().key("cuts").begin_array();
   for (const Cut& c : d.cuts) {
-    cuts.push_back({{"from", point(c.a)},
-                    {"to", point(c.b)},
-                    {"from_vertex", {c.from.boundary, c.from.index}},
-                    {"to_vertex", {c.to.boundary, c.to.index}},
-                    {"score", c.score}});
+    w.begin_object().key("from");
+    point(w, c.a);
+    w.key("from_vertex").begin_array().value(c.from.boundary).value(c.from.index).end_array();
+    w.key("score").value(c.score).key("to");
+    point(w, c.b);
+    w.key("to_vertex").begin_array().value(c.to.boundary).value(c.to.index).end_array();
+    w.end_object();
   }
-  json components = json::array();
-  for (const Polygon& c : d.components) components.push_back(polygon(c));
+  w.end_array();
+  shape_members(w, input, shape);
+  w.key("params").begin_object();
+  params(w);
+  w.end_object().key("pocket_minima");
+  minima(w, features, tau);
   const CutStats& s = d.stats;
-  json j = {{"input", input},
-            {"vertices", shape.polygon.vertex_count()},
-            {"holes", shape.polygon.holes.size()},
-            {"diameter", shape.diameter},
-            {"params", params},
-            {"pocket_minima", minima(shape, features, tau)},
-            {"cuts", cuts},
-            {"components", components},
-            {"stats",
-             {{"components", d.components.size()},
-              {"candidates", s.candidates},
-              {"improper", s.improper},
-              {"rejected", s.rejected},
-              {"cut_sets", s.cut_sets},
-              {"conflicts", s.conflicts},
-              {"unresolved", s.unresolved},
-              {"repaired", s.repaired},
-              {"steiner", s.steiner},
-              {"backups", s.backups},
-              {"objective", s.objective}}}};
+  w.key("stats")
+      .begin_object()
+      .key("backups")
+      .value(s.backups)
+      .key("candidates")
+      .value(s.candidates)
+      .key("components")
+      .value(d.components.size())
+      .key("conflicts")
+      .value(s.conflicts)
+      .key("cut_sets")
+      .value(s.cut_sets)
+      .key("improper")
+      .value(s.improper)
+      .key("objective")
+      .value(s.objective)
+      .key("rejected")
+      .value(s.rejected)
+      .key("repaired")
+      .value(s.repaired)
+      .key("steiner")
+      .value(s.steiner)
+      .key("unresolved")
+      .value(s.unresolved)
+      .end_object();
   if (options.timing) {
-    j["timing_ms"] = {{"sources", timing.sources},
-                      {"bridges_pockets", timing.bridges_pockets},
-                      {"cuts", timing.cuts},
-                      {"total", timing.total}};
+    w.key("timing_ms")
+        .begin_object()
+        .key("bridges_pockets")
+        .value(timing.bridges_pockets)
+        .key("cuts")
+        .value(timing.cuts)
+        .key("sources")
+        .value(timing.sources)
+        .key("total")
+        .value(timing.total)
+        .end_object();
   }
-  return j;
+  w.key("vertices").value(shape.polygon.vertex_count()).end_object();
+  return finish(w);
 }
 }  // namespace
 
 std::string decomposition_json(const std::string& input, const Shape& shape, const FeatureSet& features,
                                const FeatureOptions& feature_options, const DecomposeOptions& decompose_options,
                                const Decomposition& d, const Timings& timing, const ReportOptions& options) {
-  json params = alpha_params(features, feature_options);
-  params["method"] = "alpha";
-  params["tau"] = decompose_options.tau;
-  params["solver"] = decompose_options.solver == Solver::Exact ? "exact" : "dp";
-  params["max_cuts"] = decompose_options.max_cuts;
-  return dump(decomposition_object(input, shape, features, params, decompose_options.tau, d, timing, options), options);
+  const auto params = [&](JsonOut& w) {
+    alpha_params(w, features, feature_options);
+    w.key("max_cuts")
+        .value(decompose_options.max_cuts)
+        .key("method")
+        .plain("alpha")
+        .key("solver")
+        .plain(decompose_options.solver == Solver::Exact ? "exact" : "dp")
+        .key("tau")
+        .value(decompose_options.tau);
+  };
+  return decomposition_text(input, shape, features, params, decompose_options.tau, d, timing, options);
 }
 
 std::string decomposition_json(const std::string& input, const Shape& shape, const FeatureSet& features,
@@ -172,11 +268,20 @@ std::string decomposition_json(const std::string& input, const Shape& shape, con
                               options);
   }
   const AcdOptions& acd = method_options.acd;
-  const json params = {{"method", "acd"},
-                       {"tau", acd.tau},
-                       {"acd_measure", acd_measure_name(acd.measure)},
-                       {"acd_weights", {acd.weights.concavity, acd.weights.distance}}};
-  return dump(decomposition_object(input, shape, features, params, acd.tau, d, timing, options), options);
+  const auto params = [&](JsonOut& w) {
+    w.key("acd_measure")
+        .string(acd_measure_name(acd.measure))
+        .key("acd_weights")
+        .begin_array()
+        .value(acd.weights.concavity)
+        .value(acd.weights.distance)
+        .end_array()
+        .key("method")
+        .plain("acd")
+        .key("tau")
+        .value(acd.tau);
+  };
+  return decomposition_text(input, shape, features, params, acd.tau, d, timing, options);
 }
 
 std::string error_json(const std::string& input, const std::string& message) {

@@ -58,6 +58,21 @@ std::string attributes(const SvgStyle& st) {
   return a;
 }
 
+// <circle .../> at a point already in pixels, with attributes(style) given.
+std::string circle_element(Point c, double radius_px, const std::string& attrs) {
+  std::string e = "<circle cx=\"";
+  e.reserve(48 + attrs.size());
+  append_px(e, c.x);
+  e += "\" cy=\"";
+  append_px(e, c.y);
+  e += "\" r=\"";
+  append_px(e, radius_px);
+  e += '"';
+  e += attrs;
+  e += "/>";
+  return e;
+}
+
 // Chosen by hand: alternating warm and cool hues, light enough that black
 // outlines and red cuts stay visible on top.
 constexpr std::array<std::string_view, 12> kPalette = {
@@ -234,19 +249,20 @@ void SvgCanvas::components(const std::vector<Polygon>& parts, double fill_opacit
 void SvgCanvas::points(const std::vector<Point>& pts, const std::vector<double>& radii, const SvgStyle& style) {
   if (radii.size() != 1 && radii.size() != pts.size())
     throw InputError("SVG: points() needs one radius, or one per point");
+  const std::string attrs = attributes(style);
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const double r = radii.size() == 1 ? radii[0] : radii[i];
-    add_circle(pts[i], r * scale_, style);
+    add(circle_element(to_pixels(pts[i]), r * scale_, attrs));
   }
 }
 
 void SvgCanvas::add_circle(Point center, double radius_px, const SvgStyle& style) {
-  const Point c = to_pixels(center);
-  add("<circle cx=\"" + px(c.x) + "\" cy=\"" + px(c.y) + "\" r=\"" + px(radius_px) + "\"" + attributes(style) + "/>");
+  add(circle_element(to_pixels(center), radius_px, attributes(style)));
 }
 
 void SvgCanvas::markers(const std::vector<Point>& pts, double radius_px, const SvgStyle& style) {
-  for (const Point& p : pts) add_circle(p, radius_px, style);
+  const std::string attrs = attributes(style);
+  for (const Point& p : pts) add(circle_element(to_pixels(p), radius_px, attrs));
 }
 
 void SvgCanvas::circles(const std::vector<Circle>& cs, const SvgStyle& style) {
@@ -254,11 +270,12 @@ void SvgCanvas::circles(const std::vector<Circle>& cs, const SvgStyle& style) {
 }
 
 void SvgCanvas::segments(const std::vector<std::pair<Point, Point>>& segs, const SvgStyle& style) {
+  const std::string attrs = attributes(style);
   for (const auto& [a, b] : segs) {
     const Point pa = to_pixels(a);
     const Point pb = to_pixels(b);
     add("<line x1=\"" + px(pa.x) + "\" y1=\"" + px(pa.y) + "\" x2=\"" + px(pb.x) + "\" y2=\"" + px(pb.y) + "\"" +
-        attributes(style) + "/>");
+        attrs + "/>");
   }
 }
 
@@ -311,10 +328,17 @@ std::string SvgCanvas::str() const {
   if (!title_.empty()) out += "<title>" + xml_escape(title_) + "</title>\n";
   if (!desc_.empty()) out += "<desc>" + xml_escape(desc_) + "</desc>\n";
   out += "<g stroke-linejoin=\"round\" stroke-linecap=\"round\">\n";
+  std::size_t bytes = out.size() + 64;
+  for (const Layer& l : layers_)
+    for (const std::string& e : l.elements) bytes += e.size() + 1;
+  out.reserve(bytes + 32 * layers_.size());
   for (const Layer& l : layers_) {
     if (l.elements.empty()) continue;
     out += l.css_class.empty() ? std::string("<g>\n") : "<g class=\"" + xml_escape(l.css_class) + "\">\n";
-    for (const std::string& e : l.elements) out += e + "\n";
+    for (const std::string& e : l.elements) {
+      out += e;
+      out += '\n';
+    }
     out += "</g>\n";
   }
   out += "</g>\n</svg>\n";
