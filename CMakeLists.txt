@@ -43,26 +43,71 @@ set(ALPHADECOMP_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wno-unused-parameter
   # GCC 12 reports false -Wrestrict positives inside std::string (GCC bug 105329).
   -Wno-restrict)
 
+# GLPK is loaded only when the exact solver first runs (src/select/glpk.cpp):
+# its headers are needed here, its library at run time, by this soname.
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+get_filename_component(GLPK_REAL_LIBRARY ${GLPK_LIBRARY} REALPATH)
+get_filename_component(GLPK_REAL_NAME ${GLPK_REAL_LIBRARY} NAME)
+if(GLPK_REAL_NAME MATCHES "^(libglpk\\.so\\.[0-9]+)")
+  set(GLPK_SONAME ${CMAKE_MATCH_1})
+else()
+  set(GLPK_SONAME libglpk.so)
+endif()
+
 file(GLOB_RECURSE LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 list(FILTER LIB_SOURCES EXCLUDE REGEX "/src/app/")
-add_library(alphadecomp ${LIB_SOURCES})
+set(ALPHADECOMP_DEPS PkgConfig::POLYCLIPPING CGAL::CGAL Boost::boost nlohmann_json::nlohmann_json
+  ${STB_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS})
+# Compiled once, linked twice: into the library that is installed (shared
+# by default) and into a static archive for the CLI, which so starts
+# without the dynamic loader resolving the library's symbols at every run.
+add_library(alphadecomp_objects OBJECT ${LIB_SOURCES})
+set_target_properties(alphadecomp_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(alphadecomp_objects PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${PROJECT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR})
+target_compile_options(alphadecomp_objects PRIVATE ${ALPHADECOMP_WARNINGS})
+target_compile_definitions(alphadecomp_objects PRIVATE ALPHADECOMP_GLPK_SONAME="${GLPK_SONAME}")
+target_link_libraries(alphadecomp_objects PRIVATE ${ALPHADECOMP_DEPS})
+
+add_library(alphadecomp $<TARGET_OBJECTS:alphadecomp_objects>)
 add_library(alphadecomp::alphadecomp ALIAS alphadecomp)
 set_target_properties(alphadecomp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   POSITION_INDEPENDENT_CODE ON)
 target_include_directories(alphadecomp PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_options(alphadecomp PRIVATE ${ALPHADECOMP_WARNINGS})
-target_link_libraries(alphadecomp PRIVATE PkgConfig::POLYCLIPPING CGAL::CGAL Boost::boost
-  nlohmann_json::nlohmann_json ${STB_LIBRARY} ${GLPK_LIBRARY} Threads::Threads)
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(alphadecomp PRIVATE ${ALPHADECOMP_DEPS})
+
+if(BUILD_SHARED_LIBS)
+  add_library(alphadecomp_static STATIC $<TARGET_OBJECTS:alphadecomp_objects>)
+  target_include_directories(alphadecomp_static PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  # stb and GMP are linked in too where their archives exist (both are
+  # position-independent on Debian); the shared GMP that CGAL names is then
+  # not needed, and --as-needed drops it.
+  find_library(STB_STATIC_LIBRARY libstb.a)
+  find_library(GMP_STATIC_LIBRARY libgmp.a)
+  set(ALPHADECOMP_STATIC_DEPS ${ALPHADECOMP_DEPS})
+  if(STB_STATIC_LIBRARY)
+    list(TRANSFORM ALPHADECOMP_STATIC_DEPS REPLACE "^${STB_LIBRARY}$" "${STB_STATIC_LIBRARY}")
+  endif()
+  if(GMP_STATIC_LIBRARY)
+    list(PREPEND ALPHADECOMP_STATIC_DEPS ${GMP_STATIC_LIBRARY})
+  endif()
+  target_link_libraries(alphadecomp_static PRIVATE ${ALPHADECOMP_STATIC_DEPS})
+  set(ALPHADECOMP_CLI_LIBRARY alphadecomp_static)
+else()
+  set(ALPHADECOMP_CLI_LIBRARY alphadecomp)
+endif()
 
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
 add_executable(alphadecomp_cli ${APP_SOURCES})
 set_target_properties(alphadecomp_cli PROPERTIES OUTPUT_NAME alphadecomp)
 target_compile_options(alphadecomp_cli PRIVATE ${ALPHADECOMP_WARNINGS})
 target_include_directories(alphadecomp_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(alphadecomp_cli PRIVATE alphadecomp CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+# --as-needed: only the shared libraries the program calls are loaded.
+target_link_options(alphadecomp_cli PRIVATE -Wl,--as-needed)
+target_link_libraries(alphadecomp_cli PRIVATE ${ALPHADECOMP_CLI_LIBRARY} CLI11::CLI11 nlohmann_json::nlohmann_json
+  Threads::Threads)
 
 # Real data lives beside the repository; tests and benchmarks skip without it.
 set(ALPHADECOMP_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Shared real data")
@@ -112,7 +157,6 @@ endif()
 # ---------------------------------------------------------------- install
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-set_target_properties(alphadecomp_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS alphadecomp EXPORT alphadecompTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -151,10 +195,11 @@ if(ALPHADECOMP_FUZZ)
   endif()
   set(FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_library(alphadecomp_fuzzlib STATIC ${LIB_SOURCES})
-  target_include_directories(alphadecomp_fuzzlib PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(alphadecomp_fuzzlib PUBLIC ${PROJECT_SOURCE_DIR}/include
+    PRIVATE ${PROJECT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR})
   target_compile_options(alphadecomp_fuzzlib PRIVATE ${FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
-  target_link_libraries(alphadecomp_fuzzlib PUBLIC PkgConfig::POLYCLIPPING CGAL::CGAL Boost::boost
-    nlohmann_json::nlohmann_json ${STB_LIBRARY} ${GLPK_LIBRARY} Threads::Threads)
+  target_compile_definitions(alphadecomp_fuzzlib PRIVATE ALPHADECOMP_GLPK_SONAME="${GLPK_SONAME}")
+  target_link_libraries(alphadecomp_fuzzlib PUBLIC ${ALPHADECOMP_DEPS})
   file(GLOB FUZZ_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/*.cpp)
   foreach(src ${FUZZ_SOURCES})
     get_filename_component(name ${src} NAME_WE)

@@ -29,3 +29,11 @@ if(NOT out MATCHES "elbow: 2 components")
   message(FATAL_ERROR "unexpected output from the example:\n${out}")
 endif()
 message(STATUS "${out}")
+# The installed CLI has the library linked in and loads GLPK by itself for
+# the exact solver.
+execute_process(COMMAND ${prefix}/bin/alphadecomp decompose ${SOURCE_DIR}/tests/data/two_chains.poly --solver exact
+                        --no-timing OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
+if(rc OR NOT out MATCHES "\"solver\": \"exact\"")
+  message(FATAL_ERROR "the installed CLI failed with --solver exact (${rc}):\n${err}")
+endif()
+message(STATUS "installed CLI: --solver exact works")

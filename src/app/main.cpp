@@ -1,6 +1,8 @@
 // The alphadecomp command line: a thin layer over the library. Exit codes:
 // 0 success, 2 bad input or usage, 1 internal error.
+#include <cstring>
 #include <iostream>
+#include <utility>
 
 #include "alphadecomp/errors.hpp"
 #include "app/cli.hpp"
@@ -11,15 +13,23 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "alphadecomp 0.1.0");
   cli::Action action;
-  cli::add_info(app, action);
-  cli::add_trace(app, action);
-  cli::add_demo(app, action);
-  cli::add_bridges(app, action);
-  cli::add_features(app, action);
-  cli::add_decompose(app, action);
-  cli::add_batch(app, action);
-  cli::add_explore(app, action);
-  cli::add_eval(app, action);
+  using Registration = void (*)(CLI::App&, cli::Action&);
+  static constexpr std::pair<const char*, Registration> kSubcommands[] = {
+      {"info", cli::add_info},         {"trace", cli::add_trace}, {"demo", cli::add_demo},
+      {"bridges", cli::add_bridges},   {"features", cli::add_features}, {"decompose", cli::add_decompose},
+      {"batch", cli::add_batch},       {"explore", cli::add_explore},   {"eval", cli::add_eval}};
+  // Registering every subcommand's options costs more than decomposing a
+  // small shape; when the first argument names a subcommand, only that one is
+  // registered. Anything else (--help, --version, a typo) sees them all.
+  bool registered = false;
+  for (const auto& [name, add] : kSubcommands) {
+    if (argc > 1 && std::strcmp(argv[1], name) == 0) {
+      add(app, action);
+      registered = true;
+    }
+  }
+  if (!registered)
+    for (const auto& [name, add] : kSubcommands) add(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -1,13 +1,12 @@
 // Section 5.3 solved exactly: the same selection as a 0/1 integer program in
 // GLPK, with a binary per cut set (x), per diagonal (z) and per intolerable
 // minimum (y, resolved). Lexicographic goals are solved as successive programs.
-#include <glpk.h>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "alphadecomp/errors.hpp"
+#include "select/glpk.hpp"
 #include "select/model.hpp"
 
 namespace alphadecomp::detail {
@@ -16,12 +15,12 @@ namespace {
 class Program {
  public:
   Program(const SelectionModel& model, int time_limit_ms)
-      : problem_(*model.problem), lp_(glp_create_prob()), time_limit_ms_(time_limit_ms) {
+      : problem_(*model.problem), glp_(glpk()), lp_(glp_.create_prob()), time_limit_ms_(time_limit_ms) {
     sets_ = static_cast<int>(problem_.sets.size());
     diagonals_ = static_cast<int>(problem_.diagonals.size());
     vertices_ = static_cast<int>(problem_.intolerable.size());
-    glp_add_cols(lp_, sets_ + diagonals_ + vertices_);
-    for (int j = 1; j <= sets_ + diagonals_ + vertices_; ++j) glp_set_col_kind(lp_, j, GLP_BV);
+    glp_.add_cols(lp_, sets_ + diagonals_ + vertices_);
+    for (int j = 1; j <= sets_ + diagonals_ + vertices_; ++j) glp_.set_col_kind(lp_, j, GLP_BV);
 
     std::vector<std::vector<int>> containing(static_cast<std::size_t>(diagonals_));
     for (int i = 0; i < sets_; ++i) {
@@ -52,14 +51,14 @@ class Program {
   // found this). One Program lives at a time in a thread, so freeing the
   // environment with it is safe; the next solve makes a new one.
   ~Program() {
-    glp_delete_prob(lp_);
-    glp_free_env();
+    glp_.delete_prob(lp_);
+    glp_.free_env();
   }
   Program(const Program&) = delete;
   Program& operator=(const Program&) = delete;
 
-  void limit_cuts(int n) { glp_set_row_bnds(lp_, capacity_row_, GLP_UP, 0, n); }
-  void require_resolved(int r) { glp_set_row_bnds(lp_, resolved_row_, GLP_LO, r, 0); }
+  void limit_cuts(int n) { glp_.set_row_bnds(lp_, capacity_row_, GLP_UP, 0, n); }
+  void require_resolved(int r) { glp_.set_row_bnds(lp_, resolved_row_, GLP_LO, r, 0); }
 
   int max_resolved() {
     objective(GLP_MAX, [&](int j) { return j > sets_ + diagonals_ ? 1.0 : 0.0; });
@@ -79,7 +78,7 @@ class Program {
   std::vector<int> chosen_sets() const {
     std::vector<int> out;
     for (int i = 0; i < sets_; ++i)
-      if (glp_mip_col_val(lp_, x(i)) > 0.5) out.push_back(i);
+      if (glp_.mip_col_val(lp_, x(i)) > 0.5) out.push_back(i);
     return out;
   }
 
@@ -89,38 +88,39 @@ class Program {
   int y(int v) const { return 1 + sets_ + diagonals_ + v; }
 
   int row(const std::vector<std::pair<int, double>>& terms, int type, double bound) {
-    const int r = glp_add_rows(lp_, 1);
+    const int r = glp_.add_rows(lp_, 1);
     std::vector<int> ind = {0};
     std::vector<double> val = {0};
     for (const auto& [j, a] : terms) ind.push_back(j), val.push_back(a);
-    glp_set_mat_row(lp_, r, static_cast<int>(terms.size()), ind.data(), val.data());
-    glp_set_row_bnds(lp_, r, type, type == GLP_LO ? bound : 0, type == GLP_UP ? bound : 0);
+    glp_.set_mat_row(lp_, r, static_cast<int>(terms.size()), ind.data(), val.data());
+    glp_.set_row_bnds(lp_, r, type, type == GLP_LO ? bound : 0, type == GLP_UP ? bound : 0);
     return r;
   }
 
   template <class F>
   void objective(int direction, F coefficient) {
-    glp_set_obj_dir(lp_, direction);
-    for (int j = 1; j <= sets_ + diagonals_ + vertices_; ++j) glp_set_obj_coef(lp_, j, coefficient(j));
+    glp_.set_obj_dir(lp_, direction);
+    for (int j = 1; j <= sets_ + diagonals_ + vertices_; ++j) glp_.set_obj_coef(lp_, j, coefficient(j));
   }
 
   double solve() {
     glp_iocp parm;
-    glp_init_iocp(&parm);
+    glp_.init_iocp(&parm);
     parm.presolve = GLP_ON;
     parm.msg_lev = GLP_MSG_OFF;
     if (time_limit_ms_ > 0) parm.tm_lim = time_limit_ms_;
-    const int previous = glp_term_out(GLP_OFF);  // the library never prints
-    const int ret = glp_intopt(lp_, &parm);
-    glp_term_out(previous);
+    const int previous = glp_.term_out(GLP_OFF);  // the library never prints
+    const int ret = glp_.intopt(lp_, &parm);
+    glp_.term_out(previous);
     if (ret == GLP_ETMLIM)
       throw GeometryError("GLPK time limit of " + std::to_string(time_limit_ms_) + " ms reached in the cut selection");
-    if (ret != 0 || glp_mip_status(lp_) != GLP_OPT)
+    if (ret != 0 || glp_.mip_status(lp_) != GLP_OPT)
       throw GeometryError("GLPK could not solve the cut selection (code " + std::to_string(ret) + ")");
-    return glp_mip_obj_val(lp_);
+    return glp_.mip_obj_val(lp_);
   }
 
   const CutProblem& problem_;
+  const Glpk& glp_;
   glp_prob* lp_;
   int sets_ = 0, diagonals_ = 0, vertices_ = 0;
   int capacity_row_ = 0, resolved_row_ = 0;
