@@ -46,6 +46,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -352,8 +353,7 @@ struct HoleRoot {
 struct ProxyEdge {
   EdgeEnds ends;
   AxisEdge stored;
-  AxisEdge flipped;  // the same edge filled from its twin; valid when has_flipped
-  bool has_flipped = false;
+  int flipped = -1;  // the same edge filled from its twin, in Proxy::flipped_, once needed
   bool infinite_at_segment = false;
   // Per side of t = 0 in the stored direction (0: t < 0, 1: t >= 0; an edge
   // between two edges has one side): -1 unknown, 0 as stored, 1 flipped.
@@ -438,6 +438,8 @@ class Proxy {
     if (rings_.size() > 1) find_hole_roots(vd, cell_site);
 
     const auto& edges = vd.edges();
+    // Reserved, not grown: a run's fresh pages cost more than its arithmetic.
+    edges_.reserve(edges.size() / 2);
     for (std::size_t i = 0; i < edges.size(); i += 2) {
       const auto& e = edges[i];
       if (!e.is_primary()) continue;
@@ -591,7 +593,7 @@ class Proxy {
   }
 
   const AxisEdge& flipped(ProxyEdge& pe) {
-    if (!pe.has_flipped) {
+    if (pe.flipped < 0) {
       EdgeEnds twin;
       twin.left = pe.ends.right;
       twin.right = pe.ends.left;
@@ -601,10 +603,11 @@ class Proxy {
       twin.y0 = pe.ends.y1;
       twin.x1 = pe.ends.x0;
       twin.y1 = pe.ends.y0;
-      fill_edge(rings_, twin, pe.flipped);
-      pe.has_flipped = true;
+      pe.flipped = static_cast<int>(flipped_.size());
+      flipped_.emplace_back();
+      fill_edge(rings_, twin, flipped_.back());
     }
-    return pe.flipped;
+    return flipped_[static_cast<std::size_t>(pe.flipped)];
   }
 
   // ------------------------------------------------------------ queries
@@ -751,6 +754,7 @@ class Proxy {
   std::unique_ptr<Raster> raster_;
   std::unique_ptr<EdgeGrid> edge_grid_;
   std::vector<ProxyEdge> edges_;
+  std::deque<AxisEdge> flipped_;  // stable references
   IntervalIndex index_;
   std::vector<double> prefix_;
   std::vector<HoleRoot> holes_;
