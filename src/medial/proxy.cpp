@@ -461,6 +461,12 @@ class Proxy {
         pe.ends.x1 = frame_.grid_x(e.vertex1()->x());
         pe.ends.y1 = frame_.grid_y(e.vertex1()->y());
       }
+      // An edge whose two ends lie inside P leaves P, if at all, between two
+      // points of the boundary, of clearance <= w from S; its clearance is
+      // convex or affine along it, so no point in between reaches r_min.
+      if (pe.ends.has_start && pe.ends.has_end && raster_->at(pe.ends.x0, pe.ends.y0) == Raster::kInside &&
+          raster_->at(pe.ends.x1, pe.ends.y1) == Raster::kInside)
+        continue;
       const bool both_points = pe.ends.left.point && pe.ends.right.point;
       if (!both_points && !(pe.ends.has_start && pe.ends.has_end)) {
         pe.infinite_at_segment = true;
