@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "alphadecomp/bridges.hpp"
+#include "alphadecomp/errors.hpp"
 #include "alphadecomp/features.hpp"
 #include "alphadecomp/geometry.hpp"
 #include "alphadecomp/io.hpp"
@@ -173,6 +174,18 @@ TEST(MedialProxy, MedialBridgesMatchesTheFullDiagramOnABlob) {
   const auto axis = medial_axis(s);
   ASSERT_EQ(got.size(), alphas.size());
   for (std::size_t k = 0; k < alphas.size(); ++k) EXPECT_EQ(got[k].size(), bridges(*axis, alphas[k]).size());
+}
+
+TEST(MedialProxy, DeclinesTinyAlphaMinAndInvalidAlphas) {
+  const Shape s = random_blob(3);
+  // Every site is within reach of a disc that small: nothing to leave out.
+  EXPECT_FALSE(medial::proxy_bridges(s, {1e-9, 0.5}).has_value());
+  EXPECT_FALSE(medial::proxy_bridges(s, {}).has_value());
+  EXPECT_FALSE(medial::proxy_bridges(s, {std::nan("")}).has_value());
+  EXPECT_FALSE(medial::proxy_bridges(s, {-0.1, 0.5}).has_value());
+  // medial_bridges() then reports what bridges() reports.
+  EXPECT_THROW(medial_bridges(s, {std::nan("")}), InputError);
+  EXPECT_EQ(medial_bridges(s, {1e-9, 0.5}).size(), 2u);
 }
 
 }  // namespace

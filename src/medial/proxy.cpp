@@ -195,11 +195,13 @@ class Raster {
       }
     ox_ = static_cast<double>(min_x) - h;
     oy_ = static_cast<double>(min_y) - h;
-    nx_ = static_cast<std::int64_t>(static_cast<double>(max_x - min_x) / h) + 3;
-    ny_ = static_cast<std::int64_t>(static_cast<double>(max_y - min_y) / h) + 3;
+    // Capped before the conversion; run() refuses a raster this large.
+    const double cap = static_cast<double>(std::int64_t{1} << 40);
+    nx_ = static_cast<std::int64_t>(std::min(cap, static_cast<double>(max_x - min_x) / h)) + 3;
+    ny_ = static_cast<std::int64_t>(std::min(cap, static_cast<double>(max_y - min_y) / h)) + 3;
   }
 
-  [[nodiscard]] std::int64_t cells() const { return nx_ * ny_; }
+  [[nodiscard]] double cells() const { return static_cast<double>(nx_) * static_cast<double>(ny_); }
 
   void fill(const Rings& rings) {
     cell_.assign(static_cast<std::size_t>(nx_ * ny_), kOutside);
@@ -292,6 +294,21 @@ class EdgeGrid {
       }
     nx_ = static_cast<std::int64_t>((max_x - min_x_) / h_) + 1;
     ny_ = static_cast<std::int64_t>((max_y - min_y_) / h_) + 1;
+    // Long diagonal edges meet many cells: past a few per edge, build the
+    // full diagram instead.
+    double count = 0, edges = 0;
+    for (const auto& g : rings) {
+      for (std::size_t i = 0; i < g.size(); ++i) {
+        const IPoint& p = g[i];
+        const IPoint& q = g[(i + 1) % g.size()];
+        count += static_cast<double>(col(static_cast<double>(std::max(p.x, q.x))) -
+                                     col(static_cast<double>(std::min(p.x, q.x))) + 1) *
+                 static_cast<double>(row(static_cast<double>(std::max(p.y, q.y))) -
+                                     row(static_cast<double>(std::min(p.y, q.y))) + 1);
+        edges += 1;
+      }
+    }
+    if (count > 16 * edges + 65536) throw Unsure{};
     std::vector<std::pair<std::int64_t, std::pair<int, int>>> entries;
     for (std::size_t k = 0; k < rings.size(); ++k) {
       const auto& g = rings[k];
@@ -382,7 +399,7 @@ class Proxy {
     // boundary; a raster cell of side h = rho / 2 that the boundary may touch
     // lies within sqrt(2) (h + h / 4) < rho of it.
     raster_ = std::make_unique<Raster>(rings_, rho / 2);
-    if (raster_->cells() > (std::int64_t{1} << 22)) throw Unsure{};
+    if (!(raster_->cells() <= 4194304.0)) throw Unsure{};
     raster_->fill(rings_);
     build_diagram(sel_);
     outer_area_prefix();
