@@ -7,7 +7,7 @@ PACKAGES=(
   cmake g++ make pkg-config ccache
   libboost-dev libcgal-dev libgmp-dev libmpfr-dev
   libcli11-dev nlohmann-json3-dev libstb-dev libpolyclipping-dev libglpk-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libgeos-dev
   chromium
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
