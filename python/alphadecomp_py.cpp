@@ -518,6 +518,16 @@ void bind_functions(py::module_& m) {
         py::arg("outer"), py::arg("holes") = no_holes,
         "Snap to the grid, repair, orient (outer CCW, holes CW) and put every ring in canonical order.");
 
+  m.def("normalize_all",
+        [](const py::object& outer, const py::object& holes) {
+          const Polygon p = polygon_from(outer, holes);
+          py::gil_scoped_release unlocked;
+          return normalize_all(p);
+        },
+        py::arg("outer"), py::arg("holes") = no_holes,
+        "Every disjoint piece of a polygon, normalised, largest first (a list of Shape). normalize() and the\n"
+        "functions that take rings raise InputError for a polygon of several pieces; pass each Shape instead.");
+
   m.def("decompose", &run_decompose, py::arg("outer"), py::arg("holes") = no_holes, py::arg("alpha") = py::none(),
         py::arg("tau") = py::none(), py::arg("method") = py::none(), py::arg("steps") = py::none(),
         py::arg("solver") = py::none(), py::arg("engine") = py::none(), py::arg("alphas") = py::none(),
