@@ -10,6 +10,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     image = decode_image(data, size, "fuzz", size > 0 && (data[0] & 1) != 0);
   } catch (const InputError&) {
     return 0;
+  } catch (const LimitError&) {
+    return 0;  // a header that promises more pixels than the limit
   }
   if (image.foreground.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))
     fuzz::finding("decode_image: buffer does not match width x height");

@@ -1,7 +1,8 @@
 // Shared by the libFuzzer targets: what counts as a finding. A reader may
-// refuse its input with InputError and nothing else; a shape it accepts goes
-// through normalize(), which may refuse it with InputError. Any other
-// exception escapes, and libFuzzer reports it as a crash.
+// refuse its input with InputError (or LimitError, over a resource limit) and
+// nothing else; a shape it accepts goes through normalize(), which may refuse
+// it with InputError. Any other exception escapes, and libFuzzer reports it
+// as a crash.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -42,6 +43,8 @@ void read_then_normalize(const std::uint8_t* data, std::size_t size, Reader read
   try {
     polygons = reader(std::string(reinterpret_cast<const char*>(data), size));
   } catch (const InputError&) {
+    return;
+  } catch (const LimitError&) {
     return;
   }
   normalize_each(polygons);

@@ -14,11 +14,16 @@
 #include <string>
 #include <vector>
 
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <thread>
 
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/geometry.hpp"
 #include "alphadecomp/io.hpp"
+#include "alphadecomp/report.hpp"
+#include "alphadecomp/trace.hpp"
 #include "io/ring_locator.hpp"
 #include "test_util.hpp"
 
@@ -169,6 +174,130 @@ TEST(IoWriters, SaveRejectsUnknownExtension) {
   EXPECT_THROW(save((dir.path() / "x").string(), awkward_set()), InputError);
 }
 
+// Every output of a run is written or none; an output is never the input,
+// never given twice, and a symlink is written through.
+TEST(IoOutputs, AFailingOutputLeavesEveryOtherTargetAsItWas) {
+  TempDir dir;
+  const fs::path json = dir.path() / "out.json";
+  write_file_atomic(json.string(), "old");
+  EXPECT_THROW(write_outputs({{json.string(), "new"}, {(dir.path() / "missing" / "x.svg").string(), "svg"}}),
+               InputError);
+  EXPECT_EQ(slurp(json), "old");
+  // Nothing left but the old file: no temporary file, no backup.
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
+  EXPECT_EQ(entries, 1u);
+  // A folder in the way of the second output: the first is not written either.
+  fs::remove(json);
+  fs::create_directories(dir.path() / "pic.svg");
+  EXPECT_THROW(write_outputs({{json.string(), "new"}, {(dir.path() / "pic.svg").string(), "svg"}}), InputError);
+  EXPECT_FALSE(fs::exists(json));
+}
+
+TEST(IoOutputs, OutputsThatNameTheInputOrEachOtherAreRefused) {
+  TempDir dir;
+  const fs::path in = dir.write("self.wkt", "POLYGON ((0 0, 1 0, 0 1))");
+  fs::create_symlink(in, dir.path() / "link.json");
+  EXPECT_THROW(check_output_paths({in.string()}, {in.string()}), InputError);
+  EXPECT_THROW(check_output_paths({(dir.path() / "link.json").string()}, {in.string()}), InputError);
+  EXPECT_THROW(check_output_paths({(dir.path() / "." / "self.wkt").string()}, {in.string()}), InputError);
+  const std::string f = (dir.path() / "f").string();
+  EXPECT_THROW(check_output_paths({f, f}, {}), InputError);
+  EXPECT_THROW(write_outputs({{f, "a"}, {f, "b"}}), InputError);
+  EXPECT_FALSE(fs::exists(f));
+  EXPECT_THROW(check_output_paths({"-", "-"}, {}), InputError);
+  EXPECT_NO_THROW(check_output_paths({f, "", "-", (dir.path() / "g").string()}, {in.string(), "-"}));
+}
+
+TEST(IoOutputs, ASymlinkIsWrittenThroughAndAReplacedFileKeepsItsMode) {
+  TempDir dir;
+  const fs::path real = dir.path() / "real.json";
+  const fs::path link = dir.path() / "link.json";
+  fs::create_symlink("real.json", link);  // dangling until written
+  write_file_atomic(link.string(), "through");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+  EXPECT_EQ(slurp(real), "through");
+  fs::permissions(real, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  write_file_atomic(link.string(), "again");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+  EXPECT_EQ(slurp(real), "again");
+  EXPECT_EQ(fs::status(real).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+}
+
+TEST(IoOutputs, ADeviceOrAFifoIsWrittenInPlaceNotReplaced) {
+  TempDir dir;
+  const fs::path fifo = dir.path() / "pipe.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string got;
+  std::thread reader([&] { got = slurp(fifo); });
+  write_outputs({{fifo.string(), "to the pipe"}});
+  reader.join();
+  EXPECT_EQ(got, "to the pipe");
+  EXPECT_TRUE(fs::is_fifo(fs::status(fifo)));
+}
+
+// ------------------------------------------------------------ readers
+
+TEST(IoReaders, Utf8ByteOrderMarkIsSkippedInEveryTextFormat) {
+  const fs::path regress = test_data() / "regress";
+  for (const char* name : {"wkt_utf8_bom.wkt", "poly_utf8_bom.poly", "geojson_utf8_bom.geojson", "shape_json_utf8_bom.json"}) {
+    const PolygonSet p = load((regress / name).string());
+    ASSERT_EQ(p.size(), 1u) << name;
+    EXPECT_EQ(p.front().outer.size(), 6u) << name;
+    EXPECT_EQ(p.front().outer.front(), (Point{0, 0})) << name;
+  }
+  // Only at the start: elsewhere it is a character like any other.
+  EXPECT_THROW(from_string(read_wkt, "POLYGON \xEF\xBB\xBF((0 0, 1 0, 0 1))"), InputError);
+}
+
+TEST(IoReaders, TruncatedImagesAndBadBitmapValuesAreRefused) {
+  const fs::path regress = test_data() / "regress";
+  const std::pair<const char*, const char*> cases[] = {
+      {"image_gif_truncated_in_image_data.gif", "gif: truncated image data"},
+      {"image_bmp_truncated_pixel_rows.bmp", "bmp: truncated pixel data"},
+      {"image_p1_pixel_value_two.pgm", "netpbm: a P1 pixel must be 0 or 1, found 2"},
+      {"image_truncated_pgm_promises_72m_pixels.pgm", "netpbm: truncated pixel data"},
+  };
+  for (const auto& [name, message] : cases) {
+    try {
+      load((regress / name).string());
+      ADD_FAILURE() << name << ": no InputError";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.message(), message) << name;
+      EXPECT_EQ(e.file(), (regress / name).string());
+    }
+  }
+}
+
+TEST(IoReaders, EveryPrefixOfAGifOrBmpIsRefusedOrGivesTheWholeImage) {
+  // The regression files above are these cut at two thirds.
+  for (const char* name : {"rect_hole.gif", "rect_hole.bmp"}) {
+    const std::string bytes = slurp(test_data() / "images" / name);
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+    const Image whole = decode_image(data, bytes.size(), name);
+    std::size_t refused = 0;
+    for (std::size_t n = 0; n < bytes.size(); ++n) {
+      try {
+        const Image part = decode_image(data, n, name);
+        // Only the bytes after the pixels (a GIF's trailer) may be missing.
+        EXPECT_EQ(part.foreground, whole.foreground) << name << " cut at " << n;
+      } catch (const InputError&) {
+        ++refused;
+      }
+    }
+    EXPECT_GE(refused + 2, bytes.size()) << name;
+  }
+}
+
+TEST(IoReports, NamesThatAreNotUtf8AreWrittenAsReplacementCharacters) {
+  std::istringstream in("POLYGON ((0 0, 10 0, 10 3, 3 3, 3 10, 0 10, 0 0))");
+  const Shape s = normalize(read_wkt(in, "elbow").front());
+  const std::string json = info_json("bad\xff.wkt", s, 6, 1);
+  EXPECT_NE(json.find("bad\xEF\xBF\xBD.wkt"), std::string::npos) << json;
+  EXPECT_NE(error_json("bad\xff", "x\xfe").find("\xEF\xBF\xBD"), std::string::npos);
+}
+
 // ------------------------------------------------------------ format choice
 
 TEST(IoFormat, ByExtensionIgnoringCase) {
@@ -215,8 +344,10 @@ TEST(IoFormat, VertexLimitIsEnforced) {
   try {
     load(square, options);
     FAIL() << "no exception";
-  } catch (const InputError& e) {
-    EXPECT_NE(e.message().find("too many vertices: 4 > 3"), std::string::npos) << e.what();
+  } catch (const LimitError& e) {
+    EXPECT_EQ(e.message(), "too many vertices: 4") << e.what();
+    EXPECT_EQ(e.limit(), "max-vertices");
+    EXPECT_EQ(e.bound(), 3u);
   }
 }
 

@@ -365,10 +365,11 @@ TEST(RobustLimits, LoadRefusesMoreVerticesThanTheLimit) {
   options.max_vertices = 4;
   try {
     load(path.string(), options);
-    ADD_FAILURE() << "no InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.message(), "too many vertices: 5 > 4");
+    ADD_FAILURE() << "no LimitError";
+  } catch (const LimitError& e) {
+    EXPECT_EQ(e.message(), "too many vertices: 5");
     EXPECT_EQ(e.file(), path.string());
+    EXPECT_EQ(std::string(e.what()), path.string() + ": too many vertices: 5 (the limit is 4; --max-vertices raises it)");
   }
   options.max_vertices = 5;
   EXPECT_EQ(load(path.string(), options).front().outer.size(), 5u);
@@ -412,8 +413,8 @@ TEST(RobustLimits, NetpbmHeadersPromisingMorePixelsThanTheFileHoldsAreRefused) {
 
 // Every file in tests/data/regress replays a crash or a failed check that the
 // fuzzers or this suite found: through the whole pipeline with each engine,
-// where refusing the input with InputError is fine and check() must pass on
-// what is accepted.
+// where refusing the input with InputError (or LimitError, over a resource
+// limit) is fine and check() must pass on what is accepted.
 void replay(const std::filesystem::path& file) {
   std::vector<Shape> shapes;
   Engine engine = Engine::Medial;
@@ -432,6 +433,8 @@ void replay(const std::filesystem::path& file) {
       shapes.insert(shapes.end(), s.begin(), s.end());
     }
   } catch (const InputError&) {
+    return;
+  } catch (const LimitError&) {
     return;
   }
   // The engine the fuzzer used first, then the other: both must agree to pass.

@@ -1,15 +1,24 @@
-// Typed errors. The library never prints; it throws these, and the CLI turns
-// them into one line on stderr and exit code 2 (InputError, GeometryError).
+// Typed errors, with one base class. The library never prints; it throws
+// these, and the CLI turns every Error into one line on stderr and exit code 2.
+// Anything else that escapes is a bug of the library (exit code 1).
 #pragma once
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
 namespace alphadecomp {
 
-// Bad input: a malformed file or a polygon that cannot be used. Carries the
-// file, line (1-based, 0 = unknown) and vertex (0-based, -1 = unknown) so the
-// message can point at the offending place.
-class InputError : public std::runtime_error {
+// What the library throws for anything it refuses; what() is the message the
+// CLI prints after "alphadecomp: ".
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Bad input: a malformed file, a polygon that cannot be used, or an option
+// value outside its range. Carries the file, line (1-based, 0 = unknown) and
+// vertex (0-based, -1 = unknown) so the message can point at the offending place.
+class InputError : public Error {
  public:
   InputError(std::string message, std::string file = {}, int line = 0, int vertex = -1);
   [[nodiscard]] const std::string& file() const { return file_; }
@@ -27,7 +36,7 @@ class InputError : public std::runtime_error {
 
 // Geometry that violates a stage's precondition (degenerate, not simple, ...),
 // with the boundary and vertex where it was found.
-class GeometryError : public std::runtime_error {
+class GeometryError : public Error {
  public:
   explicit GeometryError(const std::string& message, int boundary = -1, int vertex = -1);
   [[nodiscard]] int boundary() const { return boundary_; }
@@ -36,6 +45,26 @@ class GeometryError : public std::runtime_error {
  private:
   int boundary_;
   int vertex_;
+};
+
+// A resource limit (limits.hpp): the input is larger than the library agrees
+// to read, decode or compute with under the current limit. limit() names the
+// limit as the option that raises it is spelt on the command line
+// ("max-image-pixels"; the Python keyword is the same with '_'), so what() is
+// "FILE: MESSAGE (the limit is N; --LIMIT raises it)".
+class LimitError : public Error {
+ public:
+  LimitError(std::string message, std::string limit, std::uint64_t bound, std::string file = {});
+  [[nodiscard]] const std::string& file() const { return file_; }
+  [[nodiscard]] const std::string& limit() const { return limit_; }
+  [[nodiscard]] std::uint64_t bound() const { return bound_; }
+  [[nodiscard]] const std::string& message() const { return message_; }
+
+ private:
+  std::string message_;
+  std::string limit_;
+  std::uint64_t bound_;
+  std::string file_;
 };
 
 }  // namespace alphadecomp

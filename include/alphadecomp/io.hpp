@@ -5,22 +5,31 @@
 // and never anything else; see docs/formats.md for what each format accepts.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
+#include "alphadecomp/limits.hpp"
 #include "alphadecomp/types.hpp"
 
 namespace alphadecomp {
 
 enum class Format { Auto, Poly, Wkt, GeoJson, ShapeJson, Image };
 
+// What to read and how much of it (limits.hpp): load() throws LimitError
+// for an input over a limit, checked before the memory is taken.
 struct LoadOptions {
   Format format = Format::Auto;
   bool invert = false;  // images only: swap foreground and background
-  // load() refuses a file whose polygons hold more vertices than this in all
-  // ("too many vertices: N > limit"), so hostile input cannot exhaust memory
-  // in the later stages.
-  std::size_t max_vertices = 2000000;
+  // Vertices of all polygons of the file together (images: counted while
+  // tracing), so hostile input cannot exhaust memory in the later stages.
+  std::size_t max_vertices = kDefaultMaxVertices;
+  // Bytes of the file, from its size before reading; a pipe or a device
+  // (stdin, a FIFO, /dev/zero) is read no further than this.
+  std::uint64_t max_input_bytes = kDefaultMaxInputBytes;
+  // Pixels of an image, from its header before decoding.
+  std::uint64_t max_image_pixels = kDefaultMaxImagePixels;
 };
 
 // The format for a path's extension, case-insensitive: .poly, .wkt, .geojson,
@@ -35,7 +44,7 @@ std::string format_name(Format format);
 Format format_from_name(const std::string& name);
 
 // Reads every polygon in the file. "-" reads stdin and needs an explicit
-// format. With Format::Auto a .json file that holds GeoJSON (an object with a
+// format. A UTF-8 byte order mark at the start of a text file is skipped. With Format::Auto a .json file that holds GeoJSON (an object with a
 // "type" and no "points") is read as GeoJSON. An image yields its largest
 // foreground component with holes.
 PolygonSet load(const std::string& path, const LoadOptions& options = {});
@@ -56,8 +65,26 @@ std::string to_wkt(const PolygonSet& polygons);
 // A FeatureCollection with one Polygon feature per polygon.
 std::string to_geojson(const PolygonSet& polygons);
 
-// Writes through a temporary file in the same directory and renames it over
-// `path`, so readers never see a half-written file. Throws InputError.
+// One output of a run: where it goes ("-" is stdout) and what it holds.
+struct OutputFile {
+  std::string path;
+  std::string content;
+};
+
+// Writes every output of one run, or none. Each file is first written to a
+// temporary file in its target's folder, and only when all are written are
+// they renamed over their targets, so readers never see a half-written file
+// and a failure leaves every target as it was. An output that is a symlink
+// is written through it (the link stays, its target gets the content); a
+// file that is replaced keeps its permissions; a target that is a device or
+// a FIFO (/dev/null, /dev/stdout) is written in place; "-" is written last.
+// Throws InputError naming the path (check_output_paths() first).
+void write_outputs(const std::vector<OutputFile>& outputs);
+// InputError when two outputs are the same file (after following symlinks;
+// also two "-"), or an output is one of `inputs`: the checks of
+// write_outputs(), for a caller to run before computing anything.
+void check_output_paths(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
+// write_outputs() of one file ("-" names a file here, not stdout).
 void write_file_atomic(const std::string& path, const std::string& content);
 
 // Writes by extension: .poly, .wkt, .geojson. Throws InputError otherwise.

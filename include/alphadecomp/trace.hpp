@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "alphadecomp/io.hpp"
 #include "alphadecomp/types.hpp"
 
 namespace alphadecomp {
@@ -24,11 +25,16 @@ struct Image {
 // opaque/transparent is the split instead. The class that covers the strict
 // majority of border pixels is the background (ties: dark, or transparent,
 // is background). `invert` swaps foreground and background after that
-// decision. Throws InputError naming the file when it cannot be read.
+// decision. Throws InputError naming the file when it cannot be read or is
+// truncated (a PNG, GIF, BMP or Netpbm file whose pixel data ends early), and
+// LimitError when the file is larger than options.max_input_bytes or its
+// header gives more than options.max_image_pixels pixels (checked before
+// decoding). "-" reads stdin.
+Image read_image(const std::string& path, const LoadOptions& options);
 Image read_image(const std::string& path, bool invert = false);
 // The same for an image already in memory; `name` is used in error messages.
-Image decode_image(const unsigned char* bytes, std::size_t size, const std::string& name,
-                   bool invert = false);
+Image decode_image(const unsigned char* bytes, std::size_t size, const std::string& name, bool invert = false,
+                   std::uint64_t max_pixels = kDefaultMaxImagePixels);
 
 // Coordinates are pixel corners with x right and y UP: pixel (col, row) covers
 // [col, col+1] x [H-row-1, H-row]. Foreground is 8-connected, background (and
@@ -43,9 +49,11 @@ Image decode_image(const unsigned char* bytes, std::size_t size, const std::stri
 // Throws InputError "no foreground" for an image without foreground pixels,
 // and InputError for a buffer that does not match width x height or a side
 // longer than 2^22 pixels (where the pinch vertices would leave the grid).
-Polygon trace(const Image& image);
+// Throws LimitError (max-vertices) as soon as the traced boundaries hold
+// more than `max_vertices` vertices in all.
+Polygon trace(const Image& image, std::size_t max_vertices = SIZE_MAX);
 // Every foreground component, largest first (ties: first in scan order).
-std::vector<Polygon> trace_all(const Image& image);
+std::vector<Polygon> trace_all(const Image& image, std::size_t max_vertices = SIZE_MAX);
 // Pixel count of the component that trace() returns (0 for no foreground).
 std::size_t largest_component_pixels(const Image& image);
 

@@ -6,17 +6,14 @@
 
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/features.hpp"
+#include "alphadecomp/limits.hpp"
 
 namespace alphadecomp {
 namespace {
 
-void check_alpha(double a, const char* what) {
-  if (!std::isfinite(a) || a <= 0)
-    throw InputError(std::string(what) + " must be finite and positive, got " + std::to_string(a));
-}
-
 std::vector<double> explicit_samples(std::vector<double> alphas) {
-  for (double a : alphas) check_alpha(a, "alpha");
+  check_sample_count(alphas.size(), 0);
+  for (double a : alphas) check_alpha_value(a, "alpha");
   std::sort(alphas.begin(), alphas.end());
   alphas.erase(std::unique(alphas.begin(), alphas.end()), alphas.end());
   return alphas;
@@ -36,8 +33,12 @@ std::vector<std::vector<AlphaBridge>> bridges_at(const Shape& shape, const std::
                                                  const MedialAxis* axis) {
   std::vector<std::vector<AlphaBridge>> out;
   out.reserve(alphas.size());
-  for (double a : alphas)
+  std::uint64_t kept = 0;
+  for (double a : alphas) {
     out.push_back(engine == Engine::Medial ? bridges(*axis, a) : convolution_bridges(shape, a));
+    kept += out.back().size();
+    check_bridge_count(kept, alphas.size());
+  }
   return out;
 }
 
@@ -45,12 +46,13 @@ std::vector<std::vector<AlphaBridge>> bridges_at(const Shape& shape, const std::
 
 std::vector<double> alpha_samples(const FeatureOptions& options) {
   if (!options.alphas.empty()) return explicit_samples(options.alphas);
-  check_alpha(options.alpha_min, "alpha_min");
-  check_alpha(options.alpha_max, "alpha_max");
+  check_alpha_value(options.alpha_min, "alpha_min");
+  check_alpha_value(options.alpha_max, "alpha_max");
   if (options.alpha_max < options.alpha_min)
     throw InputError("alpha_max (" + std::to_string(options.alpha_max) + ") is below alpha_min (" +
                      std::to_string(options.alpha_min) + ")");
   if (options.alpha_steps < 0) throw InputError("alpha_steps must be >= 0, got " + std::to_string(options.alpha_steps));
+  check_sample_count(static_cast<std::uint64_t>(options.alpha_steps), 0);
   if (options.alpha_steps == 0) return geometric_samples(options.alpha_min, options.alpha_max, 2);
   return geometric_samples(options.alpha_min, options.alpha_max, options.alpha_steps);
 }
@@ -83,9 +85,15 @@ bool continuous(const FeatureOptions& options) { return options.alphas.empty() &
 SampledBridges sample_bridges(const Shape& shape, const FeatureOptions& options) {
   SampledBridges out;
   out.alphas = alpha_samples(options);
+  // Before the bridges of every sample are computed and kept.
+  const std::size_t vertices = shape.polygon.vertex_count();
+  check_sample_count(out.alphas.size(), vertices);
   MedialAxisPtr axis;
   if (options.engine == Engine::Medial || continuous(options)) axis = medial_axis(shape);
-  if (continuous(options)) out.alphas = continuous_samples(out.alphas.front(), out.alphas.back(), *axis);
+  if (continuous(options)) {
+    out.alphas = continuous_samples(out.alphas.front(), out.alphas.back(), *axis);
+    check_sample_count(out.alphas.size(), vertices);
+  }
   out.bridges = bridges_at(shape, out.alphas, options.engine, axis.get());
   return out;
 }

@@ -7,6 +7,7 @@
 #include "alphadecomp/cuts.hpp"
 #include "alphadecomp/decompose.hpp"
 #include "alphadecomp/errors.hpp"
+#include "alphadecomp/limits.hpp"
 #include "decompose/split_exact.hpp"
 #include "decompose/steiner.hpp"
 
@@ -179,7 +180,9 @@ std::vector<Cut> refined_cuts(const Shape& shape, const detail::Refinement& r, c
 
 Decomposition decompose(const Shape& shape, const FeatureSet& features, const DecomposeOptions& options) {
   if (!std::isfinite(options.tau) || options.tau < 0) throw InputError("tau must be a finite number >= 0");
-  if (options.max_cuts < -1) throw InputError("max_cuts must be -1 (automatic) or >= 0");
+  if (options.max_cuts < -1 || options.max_cuts > kMaxCuts)
+    throw InputError("max_cuts must be -1 (automatic) or from 0 to " + std::to_string(kMaxCuts) + ", got " +
+                     std::to_string(options.max_cuts));
   Decomposition d;
   const CandidateCuts candidates = candidate_cuts(shape, features);
   const Rejection rejection = early_rejection(shape, features, candidates.cuts, options.tau);

@@ -6,6 +6,7 @@
 
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/explore.hpp"
+#include "alphadecomp/limits.hpp"
 
 namespace alphadecomp {
 namespace {
@@ -92,10 +93,24 @@ std::vector<double> tau_stops(const FeatureSet& features, double tau_min, double
 }
 
 ExploreData explore_data(const Shape& shape, const ExploreOptions& options) {
+  for (const int n : {options.max_alpha_views, options.max_taus})
+    if (n < 2 || n > kMaxExploreStops)
+      throw InputError("explore: max_alpha_views and max_taus must be from 2 to " +
+                       std::to_string(kMaxExploreStops) + ", got " + std::to_string(n));
   ExploreData data;
   const SampledBridges sampled = sample_bridges(shape, options.features);
   data.hierarchy = pocket_hierarchy(shape, sampled.alphas, sampled.bridges);
-  for (const std::size_t i : view_indices(sampled.alphas.size(), options.max_alpha_views)) {
+  const FeatureSet& fs = data.hierarchy.features;
+  const std::vector<std::size_t> views = view_indices(sampled.alphas.size(), options.max_alpha_views);
+  const std::vector<double> stops = tau_stops(fs, options.tau_min, options.decompose.tau, options.max_taus);
+  // Each view holds P~ of its sample and each stop a decomposition of P.
+  const std::uint64_t vertices = shape.polygon.vertex_count();
+  if ((views.size() + stops.size()) * vertices > kMaxExploreViewVertices)
+    throw InputError("explore: " + std::to_string(views.size()) + " alpha views and " +
+                     std::to_string(stops.size()) + " tau stops of a shape with " + std::to_string(vertices) +
+                     " vertices are more than the " + std::to_string(kMaxExploreViewVertices) +
+                     " view-vertices supported; lower max_alpha_views or max_taus");
+  for (const std::size_t i : views) {
     ExploreAlpha a;
     a.alpha = sampled.alphas[i];
     a.bridges = sampled.bridges[i];
@@ -103,10 +118,9 @@ ExploreData explore_data(const Shape& shape, const ExploreOptions& options) {
     a.simplified = simplified_at(shape, a.pockets);
     data.alphas.push_back(std::move(a));
   }
-  const FeatureSet& fs = data.hierarchy.features;
   data.simplified = simplified_polygon(shape, fs);
   const double initial = options.decompose.tau;
-  for (const double tau : tau_stops(fs, options.tau_min, initial, options.max_taus)) {
+  for (const double tau : stops) {
     DecomposeOptions o = options.decompose;
     o.tau = tau;
     ExploreTau t;

@@ -27,13 +27,21 @@ std::string format_geometry(const std::string& message, int boundary, int vertex
 }  // namespace
 
 InputError::InputError(std::string message, std::string file, int line, int vertex)
-    : std::runtime_error(format_input(message, file, line, vertex)),
+    : Error(format_input(message, file, line, vertex)),
       message_(std::move(message)),
       file_(std::move(file)),
       line_(line),
       vertex_(vertex) {}
 
 GeometryError::GeometryError(const std::string& message, int boundary, int vertex)
-    : std::runtime_error(format_geometry(message, boundary, vertex)), boundary_(boundary), vertex_(vertex) {}
+    : Error(format_geometry(message, boundary, vertex)), boundary_(boundary), vertex_(vertex) {}
+
+LimitError::LimitError(std::string message, std::string limit, std::uint64_t bound, std::string file)
+    : Error(format_input(message + " (the limit is " + std::to_string(bound) + "; --" + limit + " raises it)", file,
+                         0, -1)),
+      message_(std::move(message)),
+      limit_(std::move(limit)),
+      bound_(bound),
+      file_(std::move(file)) {}
 
 }  // namespace alphadecomp

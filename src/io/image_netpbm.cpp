@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "alphadecomp/errors.hpp"
+#include "alphadecomp/limits.hpp"
 
 namespace alphadecomp::detail {
 namespace {
@@ -55,7 +56,8 @@ class Reader {
 
 }  // namespace
 
-std::optional<GreyImage> decode_plain_netpbm(const unsigned char* bytes, std::size_t size, const std::string& name) {
+std::optional<GreyImage> decode_plain_netpbm(const unsigned char* bytes, std::size_t size, const std::string& name,
+                                             std::uint64_t max_pixels) {
   if (size < 2 || bytes[0] != 'P' || (bytes[1] != '1' && bytes[1] != '2' && bytes[1] != '4')) return std::nullopt;
   const char kind = static_cast<char>(bytes[1]);
   Reader in(bytes, size, name);
@@ -69,10 +71,15 @@ std::optional<GreyImage> decode_plain_netpbm(const unsigned char* bytes, std::si
   // refuse a header that promises more before allocating the raster.
   const std::size_t least = kind == '4' ? (w + 7) / 8 * h : w * h;
   if (w > size * 8 || h > size * 8 || least > size) throw InputError("netpbm: truncated pixel data", name);
+  check_image_pixels(w, h, max_pixels, name);
   g.light.resize(w * h);
   if (kind == '1') {
     // Bitmaps store 1 for black.
-    for (auto& v : g.light) v = in.number("pixel", true) == 0 ? 1 : 0;
+    for (auto& v : g.light) {
+      const unsigned long bit = in.number("pixel", true);
+      if (bit > 1) throw InputError("netpbm: a P1 pixel must be 0 or 1, found " + std::to_string(bit), name);
+      v = bit == 0 ? 1 : 0;
+    }
   } else if (kind == '2') {
     const unsigned long maxval = in.number("maximum value");
     if (maxval == 0 || maxval > 65535) throw InputError("netpbm: maximum value must be 1..65535", name);

@@ -16,7 +16,9 @@ struct GreyImage {
 };
 
 // nullopt when the bytes are not P1, P2 or P4; throws InputError naming
-// `name` when they are but are malformed.
-std::optional<GreyImage> decode_plain_netpbm(const unsigned char* bytes, std::size_t size, const std::string& name);
+// `name` when they are but are malformed, and LimitError when the header
+// gives more than `max_pixels` pixels.
+std::optional<GreyImage> decode_plain_netpbm(const unsigned char* bytes, std::size_t size, const std::string& name,
+                                             std::uint64_t max_pixels);
 
 }  // namespace alphadecomp::detail

@@ -213,7 +213,9 @@ void check_image(const Image& image) {
 // where the direction changes, so each straight run is one edge.
 class CycleTracer {
  public:
-  explicit CycleTracer(Raster& raster) : raster_(raster) {}
+  // Throws LimitError once more than `max_vertices` vertices were emitted in
+  // all, before a hostile image (a checkerboard) fills memory with rings.
+  CycleTracer(Raster& raster, std::size_t max_vertices) : raster_(raster), max_vertices_(max_vertices) {}
 
   [[nodiscard]] bool west_done(int x, int y) const { return raster_.has(x, y, kWestDone); }
   [[nodiscard]] bool east_done(int x, int y) const { return raster_.has(x, y, kEastDone); }
@@ -235,13 +237,18 @@ class CycleTracer {
       // Turning right whenever the pixel ahead on the right is foreground is
       // what makes diagonal neighbours one (8-connected) component.
       const int next = ahead_right ? (d + 3) & 3 : ahead_left ? d : (d + 1) & 3;
-      if (next != d) emit(ring, cx, cy, d, next, ahead_right && !ahead_left);
+      if (next != d) {
+        emit(ring, cx, cy, d, next, ahead_right && !ahead_left);
+        if (emitted_ + ring.size() > max_vertices_)
+          throw LimitError("too many vertices in the traced image", "max-vertices", max_vertices_);
+      }
       if (cx == sx && cy == sy && next == start_d) break;
       mark(cx, cy, next);
       cx += kDx[next];
       cy += kDy[next];
       d = next;
     }
+    emitted_ += ring.size();
     return ring;
   }
 
@@ -275,6 +282,8 @@ class CycleTracer {
   }
 
   Raster& raster_;
+  std::size_t max_vertices_;
+  std::size_t emitted_ = 0;
 };
 
 bool lexicographically_less(const Ring& a, const Ring& b) {
@@ -287,9 +296,9 @@ bool lexicographically_less(const Ring& a, const Ring& b) {
 // the result, or -1), in scan order of their run ends, so output is
 // deterministic.
 std::vector<Polygon> trace_components(Raster& raster, const Components& comps, const std::vector<int>& wanted,
-                                      std::size_t slots) {
+                                      std::size_t slots, std::size_t max_vertices) {
   std::vector<Polygon> out(slots);
-  CycleTracer tracer(raster);
+  CycleTracer tracer(raster, max_vertices);
   auto take = [&](Ring ring, int slot) {
     canonical_start(ring);
     Polygon& p = out[static_cast<std::size_t>(slot)];
@@ -323,7 +332,7 @@ std::vector<int> by_size(const Components& comps) {
 
 }  // namespace
 
-std::vector<Polygon> trace_all(const Image& image) {
+std::vector<Polygon> trace_all(const Image& image, std::size_t max_vertices) {
   check_image(image);
   Raster raster(image);
   const Components comps = label_components(raster);
@@ -331,17 +340,17 @@ std::vector<Polygon> trace_all(const Image& image) {
   const std::vector<int> order = by_size(comps);
   std::vector<int> wanted(order.size());
   for (std::size_t slot = 0; slot < order.size(); ++slot) wanted[static_cast<std::size_t>(order[slot])] = static_cast<int>(slot);
-  return trace_components(raster, comps, wanted, order.size());
+  return trace_components(raster, comps, wanted, order.size(), max_vertices);
 }
 
-Polygon trace(const Image& image) {
+Polygon trace(const Image& image, std::size_t max_vertices) {
   check_image(image);
   Raster raster(image);
   const Components comps = label_components(raster);
   if (comps.pixels.empty()) throw InputError("no foreground");
   std::vector<int> wanted(comps.pixels.size(), -1);
   wanted[static_cast<std::size_t>(by_size(comps).front())] = 0;
-  return std::move(trace_components(raster, comps, wanted, 1).front());
+  return std::move(trace_components(raster, comps, wanted, 1, max_vertices).front());
 }
 
 std::size_t largest_component_pixels(const Image& image) {

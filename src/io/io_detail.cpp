@@ -2,8 +2,12 @@
 
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <istream>
 #include <system_error>
 
@@ -11,14 +15,38 @@
 
 namespace alphadecomp::io_detail {
 
-std::string slurp(std::istream& in, const std::string& name) {
+std::string slurp(std::istream& in, const std::string& name, std::uint64_t limit, std::size_t expected) {
   std::string text;
+  text.reserve(expected);
   std::array<char, 1 << 16> chunk{};
   while (in) {
     in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
     text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    // A pipe or a device has no size to check first: stop one chunk past it.
+    if (text.size() > limit)
+      throw LimitError("input is too large", "max-input-bytes", limit, name);
   }
   if (in.bad()) throw InputError("read error", name);
+  return text;
+}
+
+std::string read_file(const std::string& path, std::uint64_t limit) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status)) throw InputError("is a directory, not a file", path);
+  std::uint64_t size = 0;
+  if (std::filesystem::is_regular_file(status)) {
+    size = std::filesystem::file_size(path, ec);
+    if (!ec) check_input_bytes(size, limit, path);
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(std::string("cannot open: ") + std::strerror(errno), path);
+  return slurp(in, path, limit, static_cast<std::size_t>(size));
+}
+
+std::string_view without_bom(std::string_view text) {
+  constexpr std::string_view kBom = "\xEF\xBB\xBF";
+  if (text.substr(0, kBom.size()) == kBom) text.remove_prefix(kBom.size());
   return text;
 }
 

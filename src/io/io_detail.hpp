@@ -1,18 +1,31 @@
 // Helpers shared by the readers and writers in src/io (not installed).
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <string_view>
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "alphadecomp/limits.hpp"
 #include "alphadecomp/types.hpp"
 
 namespace alphadecomp::io_detail {
 
-// The whole stream; InputError naming `name` when reading fails.
-std::string slurp(std::istream& in, const std::string& name);
+// The whole stream, up to `limit` bytes: LimitError (max-input-bytes) once
+// it holds more, InputError naming `name` when reading fails.
+// `expected` is reserved first (the size of a regular file).
+std::string slurp(std::istream& in, const std::string& name, std::uint64_t limit = kDefaultMaxInputBytes,
+                  std::size_t expected = 0);
+
+// The whole file at `path`: its size is checked against `limit` before
+// reading when it has one (a regular file); pipes and devices are read
+// through slurp(). InputError for a folder or a file that cannot be opened.
+std::string read_file(const std::string& path, std::uint64_t limit);
+
+// The text without a leading UTF-8 byte order mark.
+std::string_view without_bom(std::string_view text);
 
 // Parses one floating-point number starting exactly at text[pos] (an optional
 // leading '+' is allowed, as strtod does). On success advances pos past it.

@@ -197,6 +197,7 @@ double shape_coordinate(const json& point, const char* key, std::size_t i, const
 }  // namespace
 
 json parse_json(std::string_view text, const std::string& name) {
+  text = without_bom(text);
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
     throw InputError("empty file: no JSON value", name);
   check_depth(text, name);

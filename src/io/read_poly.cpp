@@ -266,7 +266,9 @@ class PolyParser {
 
 }  // namespace
 
-PolygonSet parse_poly(std::string_view text, const std::string& name) { return PolyParser(text, name).parse(); }
+PolygonSet parse_poly(std::string_view text, const std::string& name) {
+  return PolyParser(without_bom(text), name).parse();
+}
 
 }  // namespace io_detail
 

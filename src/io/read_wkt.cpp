@@ -242,7 +242,9 @@ class WktParser {
 
 }  // namespace
 
-PolygonSet parse_wkt(std::string_view text, const std::string& name) { return WktParser(text, name).parse(); }
+PolygonSet parse_wkt(std::string_view text, const std::string& name) {
+  return WktParser(without_bom(text), name).parse();
+}
 
 }  // namespace io_detail
 

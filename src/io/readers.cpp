@@ -31,18 +31,18 @@ constexpr NamedFormat kNames[] = {
     {"json", Format::ShapeJson},   {"shapejson", Format::ShapeJson}, {"image", Format::Image},
 };
 
-std::string read_whole_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError("is a directory, not a file", path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(std::string("cannot open: ") + std::strerror(errno), path);
-  return io_detail::slurp(in, path);
-}
-
-PolygonSet load_image(const std::string& path, const std::string& name, bool invert) {
-  if (path != "-") return {trace(read_image(path, invert))};
-  const std::string bytes = io_detail::slurp(std::cin, name);
-  return {trace(decode_image(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), name, invert))};
+PolygonSet load_image(const std::string& path, const std::string& name, const LoadOptions& options) {
+  const Image image = read_image(path, options);
+  // The tracer does not know the file.
+  try {
+    return {trace(image, options.max_vertices)};
+  } catch (const InputError& e) {
+    if (!e.file().empty()) throw;
+    throw InputError(e.message(), name, e.line(), e.vertex());
+  } catch (const LimitError& e) {
+    if (!e.file().empty()) throw;
+    throw LimitError(e.message(), e.limit(), e.bound(), name);
+  }
 }
 
 PolygonSet load_text(std::string_view text, Format format, bool sniff_json, const std::string& name) {
@@ -99,8 +99,7 @@ namespace {
 void enforce_vertex_limit(const PolygonSet& polygons, std::size_t limit, const std::string& name) {
   std::size_t n = 0;
   for (const Polygon& p : polygons) n += p.vertex_count();
-  if (n > limit)
-    throw InputError("too many vertices: " + std::to_string(n) + " > " + std::to_string(limit), name);
+  check_vertex_count(n, limit, name);
 }
 
 PolygonSet load_unchecked(const std::string& path, const LoadOptions& options) {
@@ -112,8 +111,9 @@ PolygonSet load_unchecked(const std::string& path, const LoadOptions& options) {
     if (from_stdin) throw InputError("reading stdin needs an explicit format", name);
     format = format_from_path(path);
   }
-  if (format == Format::Image) return load_image(path, name, options.invert);
-  const std::string text = from_stdin ? io_detail::slurp(std::cin, name) : read_whole_file(path);
+  if (format == Format::Image) return load_image(path, name, options);
+  const std::string text = from_stdin ? io_detail::slurp(std::cin, name, options.max_input_bytes)
+                                      : io_detail::read_file(path, options.max_input_bytes);
   return load_text(text, format, sniff_json, name);
 }
 

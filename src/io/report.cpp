@@ -1,6 +1,7 @@
 #include "alphadecomp/report.hpp"
 
 #include "alphadecomp/alphadecomp.hpp"
+#include "alphadecomp/limits.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -24,7 +25,20 @@ json polygon(const Polygon& p) {
   return {{"outer", ring(p.outer)}, {"holes", holes}};
 }
 
-std::string dump(const json& j, const ReportOptions& options) { return j.dump(options.indent) + "\n"; }
+// Names of inputs are bytes from the file system, not always UTF-8: bytes
+// that are not become U+FFFD rather than an exception.
+std::string dump_text(const json& j, int indent) {
+  return j.dump(indent, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+std::string dump(const json& j, const ReportOptions& options) {
+  // nlohmann's serializer reads past its 512-space indentation buffer for an
+  // indent above 1024 (it doubles the buffer once where it needs more).
+  if (options.indent < -1 || options.indent > kMaxJsonIndent)
+    throw InputError("indent must be from -1 (one line) to " + std::to_string(kMaxJsonIndent) + ", got " +
+                     std::to_string(options.indent));
+  return dump_text(j, options.indent);
+}
 
 const char* engine_name(Engine e) { return e == Engine::Medial ? "medial" : "convolution"; }
 
@@ -180,7 +194,7 @@ std::string decomposition_json(const std::string& input, const Shape& shape, con
 }
 
 std::string error_json(const std::string& input, const std::string& message) {
-  return json{{"input", input}, {"error", message}}.dump() + "\n";
+  return dump_text(json{{"input", input}, {"error", message}}, -1);
 }
 
 }  // namespace alphadecomp

@@ -1,11 +1,5 @@
-// Writers for .poly, WKT and GeoJSON, and the atomic file write behind save().
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <atomic>
-#include <cerrno>
+// Writers for .poly, WKT and GeoJSON (the file write behind save() is in outputs.cpp).
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 
 #include "alphadecomp/errors.hpp"
@@ -106,26 +100,6 @@ std::string extension_of(const std::string& path) {
   return io_detail::to_lower(std::filesystem::path(path).extension().string());
 }
 
-std::string temp_name_for(const std::filesystem::path& target, int attempt) {
-  static std::atomic<unsigned> counter{0};
-  std::filesystem::path dir = target.parent_path();
-  const std::string leaf = "." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                           std::to_string(counter++) + "-" + std::to_string(attempt);
-  return (dir.empty() ? std::filesystem::path(leaf) : dir / leaf).string();
-}
-
-// 0 or the errno of the failed write.
-int write_all(int fd, const std::string& content) {
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) return errno;
-    done += static_cast<std::size_t>(n);
-  }
-  return 0;
-}
-
 }  // namespace
 
 std::string to_poly(const PolygonSet& polygons) {
@@ -173,26 +147,6 @@ std::string to_geojson(const PolygonSet& polygons) {
   }
   out += "\n]}\n";
   return out;
-}
-
-void write_file_atomic(const std::string& path, const std::string& content) {
-  const std::filesystem::path target(path);
-  if (target.filename().empty()) throw InputError("cannot write: the path names no file", path);
-  std::string temp;
-  int fd = -1;
-  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    temp = temp_name_for(target, attempt);
-    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) break;
-  }
-  if (fd < 0) throw InputError(std::string("cannot write: ") + std::strerror(errno), path);
-  int error = write_all(fd, content);
-  if (::close(fd) != 0 && error == 0) error = errno;
-  if (error == 0 && std::rename(temp.c_str(), path.c_str()) != 0) error = errno;
-  if (error != 0) {
-    ::unlink(temp.c_str());
-    throw InputError(std::string("cannot write: ") + std::strerror(error), path);
-  }
 }
 
 void save(const std::string& path, const PolygonSet& polygons) {
