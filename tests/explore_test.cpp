@@ -188,6 +188,26 @@ TEST(Explore, PageIsSelfContainedAndItsDataDecodes) {
   EXPECT_EQ(j["alphas"][0]["bridges"].size(), 6 * d.alphas[0].bridges.size());
 }
 
+// A title such as "<!--<script>" once put the script data into the HTML
+// parser's "double escaped" state, so the page drew nothing: every '<', '>',
+// '&', U+2028 and U+2029 of the embedded JSON is a \u escape, and the data
+// still decodes to the same title.
+TEST(Explore, EmbeddedJsonEscapesEveryCharacterTheHtmlParserSees) {
+  const Shape s = demo("comb");
+  ExploreOptions o;
+  o.title = "<!--<script>-1 </script> & \xE2\x80\xA8 \xE2\x80\xA9 \xff";
+  const std::string page = explore_page(s, o);
+  const std::string open = "<script type=\"application/json\" id=\"data\">";
+  const std::size_t a = page.find(open) + open.size();
+  const std::size_t b = page.find("</script>", a);
+  const std::string data = page.substr(a, b - a);
+  for (const char* raw : {"<", ">", "&", "\xE2\x80\xA8", "\xE2\x80\xA9"})
+    EXPECT_EQ(data.find(raw), std::string::npos) << raw;
+  // A name that is not UTF-8 is written with U+FFFD rather than failing.
+  EXPECT_EQ(page_data(page)["title"], "<!--<script>-1 </script> & \xE2\x80\xA8 \xE2\x80\xA9 \xEF\xBF\xBD");
+  EXPECT_NE(page.find("<title>alphadecomp explore: &lt;!--&lt;script&gt;-1"), std::string::npos);
+}
+
 // A 2000-vertex noisy blob with many pockets: the page stays under 2 MB.
 TEST(Explore, PageForTwoThousandVerticesIsUnderTwoMegabytes) {
   std::mt19937 rng(7);

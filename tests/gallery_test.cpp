@@ -1,8 +1,14 @@
 // The comparison page of `batch --compare` (the paper's Fig. 10 beside its
 // Figs. 11 and 12): rows matched by name, one table per class, a summary row
-// with every method's mean counts, and nothing that needs a network.
+// with every method's mean counts, and nothing that needs a network. And what
+// the batch makes of hostile file names: links percent-encoded, one name per
+// input, CSV cells that no spreadsheet runs as a formula.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -119,4 +125,63 @@ TEST(ComparisonPage, PadsShortRowsAndEscapesText) {
   EXPECT_NE(page.find("one<br>two"), std::string::npos);
   EXPECT_NE(page.find("<td>sum&lt;1&gt;</td><td></td>"), std::string::npos);
   EXPECT_EQ(count(page, "<td class=\"cell\">"), 2u);
+}
+
+TEST(HtmlEscaping, UrlPathPercentEncodesEverythingButUnreservedAndSlash) {
+  EXPECT_EQ(url_path("svg/a-1.svg"), "svg/a-1.svg");
+  EXPECT_EQ(url_path("svg/a#b?c%d\\e\tf\ng h\"'<&>~_.svg"),
+            "svg/a%23b%3Fc%25d%5Ce%09f%0Ag%20h%22%27%3C%26%3E~_.svg");
+  EXPECT_EQ(url_path("\xC3\xA9"), "%C3%A9");
+}
+
+TEST(HtmlEscaping, ScriptJsonWritesHtmlSignificantCharactersAsEscapes) {
+  EXPECT_EQ(script_json("{\"a\":\"</script><!--&\xE2\x80\xA8\xE2\x80\xA9\xE2\x80\xA7\"}"),
+            "{\"a\":\"\\u003c/script\\u003e\\u003c!--\\u0026\\u2028\\u2029\xE2\x80\xA7\"}");
+}
+
+// Gallery links are URLs: a file name with '#' or '?' must not become a
+// fragment or a query, nor a newline split the attribute.
+TEST(BatchGallery, PictureAndTileLinksArePercentEncodedAndEscaped) {
+  GalleryEntry e = entry("a#b?c%d-1", "a", 3, 1.0, "");
+  const std::string page = batch_gallery("t", {e});
+  EXPECT_NE(page.find("src=\"svg/a%23b%3Fc%25d-1.svg\""), std::string::npos) << page;
+  EXPECT_NE(page.find("href=\"svg/a%23b%3Fc%25d-1.svg\""), std::string::npos) << page;
+  const std::string compare = comparison_gallery("t", {{"alpha", {entry("x&y\n-1", "x", 1, 1.0, "alpha/")}}});
+  EXPECT_NE(compare.find("src=\"alpha/svg/x%26y%0A-1.svg\""), std::string::npos) << compare;
+}
+
+TEST(BatchNames, EveryInputGetsANameNoOtherInputHas) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("alphadecomp-names-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  for (const char* d : {"a", "b", "c", "d"}) fs::create_directories(dir / d);
+  for (const char* f : {"a/x-1.gif", "b/x-1.gif", "c/x-1~2.wkt", "d/X-1.wkt"}) std::ofstream(dir / f) << "x";
+  std::vector<std::string> args;
+  for (const char* f : {"a/x-1.gif", "b/x-1.gif", "c/x-1~2.wkt", "d/X-1.wkt"}) args.push_back((dir / f).string());
+  const std::vector<BatchInput> inputs = expand_inputs(args);
+  fs::remove_all(dir);
+  ASSERT_EQ(inputs.size(), 4u);
+  // The first of a name keeps it, later ones take the first suffix that no
+  // input has; names differing only in case collide, as on macOS.
+  EXPECT_EQ(inputs[0].name, "x-1");
+  EXPECT_EQ(inputs[1].name, "x-1~3");
+  EXPECT_EQ(inputs[2].name, "x-1~2");
+  EXPECT_EQ(inputs[3].name, "X-1~4");
+}
+
+TEST(SummaryCsv, CellsThatStartLikeAFormulaAreNeutralisedAndNewlinesKept) {
+  ShapeOutcome o;
+  o.input.name = "=HYPERLINK(\"http://x\")-1";
+  o.input.group = "@g";
+  o.input.source = "-x\ny.wkt";
+  o.error = "\tmessage, with a comma";
+  const std::string row = summary_csv_row(o);
+  EXPECT_EQ(row.substr(0, row.find(",0,")),
+            "\"'=HYPERLINK(\"\"http://x\"\")-1\",\"'@g\",\"'-x\ny.wkt\"");
+  EXPECT_NE(row.find(",\"'\tmessage, with a comma\"\n"), std::string::npos) << row;
+  o.input.name = "plain-1";
+  o.input.group = "plain";
+  o.input.source = "a/plain-1.wkt";
+  o.error = "";
+  EXPECT_EQ(summary_csv_row(o).substr(0, 28), "plain-1,plain,a/plain-1.wkt,");
 }

@@ -43,4 +43,15 @@ std::string comparison_page(const std::string& title, const std::vector<std::str
 // Escapes text for HTML content and attribute values.
 std::string html_escape(const std::string& s);
 
+// A relative file path as a URL path: every byte but A-Z a-z 0-9 - . _ ~ and
+// '/' percent-encoded (RFC 3986), so that '#', '?', '%', '\\', spaces and
+// control characters in file names stay part of the path. html_escape() the
+// result for an attribute.
+std::string url_path(const std::string& path);
+
+// JSON text made safe inside a <script> element of an HTML page: '<', '>',
+// '&', U+2028 and U+2029 written as \uXXXX escapes, which decode to the same
+// JSON. (Those characters only occur inside JSON strings.)
+std::string script_json(const std::string& json);
+
 }  // namespace alphadecomp

@@ -58,6 +58,7 @@ void add_arg(const std::string& arg, std::vector<BatchInput>& out, int depth) {
     int n = 0;
     while (std::getline(in, line)) {
       ++n;
+      if (n == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a byte order mark
       if (!line.empty() && line.back() == '\r') line.pop_back();
       if (line.empty() || line[0] == '#') continue;
       // Relative paths in a list are relative to the list's folder.
@@ -85,11 +86,45 @@ void add_arg(const std::string& arg, std::vector<BatchInput>& out, int depth) {
   }
 }
 
+// Names compare as on a case-insensitive file system, so that every input
+// gets its own files wherever the output folder lives.
+std::string name_key(const std::string& name) {
+  std::string key = name;
+  for (char& c : key)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return key;
+}
+
+// A name is part of file names (svg/<name>.svg): at most 200 bytes, cut at a
+// UTF-8 character boundary, leaving room for "~N" and the extension.
+std::string file_name_part(const std::string& name) {
+  constexpr std::size_t kMaxBytes = 200;
+  if (name.size() <= kMaxBytes) return name;
+  std::size_t end = kMaxBytes;
+  while (end > 0 && (static_cast<unsigned char>(name[end]) & 0xC0) == 0x80) --end;
+  return name.substr(0, end);
+}
+
+// The first input of each name keeps it; every later one gets the first
+// "~2", "~3", ... that no input has, so that a/x-1.gif, b/x-1.gif and
+// c/x-1~2.wkt become x-1, x-1~3 and x-1~2. Depends only on the input order.
 void make_names_unique(std::vector<BatchInput>& inputs) {
-  std::map<std::string, int> seen;
-  for (BatchInput& in : inputs) {
-    const int n = ++seen[in.name];
-    if (n > 1) in.name += "~" + std::to_string(n);
+  std::set<std::string> taken;
+  std::vector<bool> keeps(inputs.size());
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    inputs[i].name = file_name_part(inputs[i].name);
+    keeps[i] = taken.insert(name_key(inputs[i].name)).second;
+  }
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    if (keeps[i]) continue;
+    const std::string base = inputs[i].name;
+    for (int n = 2;; ++n) {
+      const std::string candidate = base + "~" + std::to_string(n);
+      if (taken.insert(name_key(candidate)).second) {
+        inputs[i].name = candidate;
+        break;
+      }
+    }
   }
 }
 
@@ -104,17 +139,27 @@ std::string trim(const std::string& s) {
 }
 
 PolygonSet load_input(const BatchInput& input, const LoadOptions& lo) {
-  if (!input.inline_geometry) return load(input.source, lo);
+  if (!input.inline_geometry) {
+    // A path cannot hold one; the file system would see only its first part.
+    if (input.source.find('\0') != std::string::npos)
+      throw InputError("the line holds a NUL byte, so it is not a path", input.name);
+    return load(input.source, lo);
+  }
   std::istringstream in(input.source);
   return input.source[0] == '{' ? read_geojson(in, input.name) : read_wkt(in, input.name);
 }
 
+// RFC 4180, with OWASP's rule against CSV injection: a cell that starts
+// with = + - @ (or a tab or CR) would be a formula to a spreadsheet, so it
+// gets a leading ' and quotes. Newlines stay as they are, inside quotes, so
+// a name that holds one still matches its input.
 std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
+  const bool formula = !s.empty() && std::string_view("=+-@\t\r").find(s[0]) != std::string_view::npos;
+  if (!formula && s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = formula ? "\"'" : "\"";
   for (char c : s) {
     if (c == '"') out += '"';
-    out += c == '\n' ? ' ' : c;
+    out += c;
   }
   return out + "\"";
 }
@@ -142,6 +187,9 @@ BatchInput stream_input(const std::string& raw, std::size_t line_number) {
   in.inline_geometry = !in.source.empty() &&
                        (in.source[0] == '{' || head.rfind("POLYGON", 0) == 0 || head.rfind("MULTIPOLYGON", 0) == 0);
   if (in.inline_geometry) {
+    in.name = "line-" + std::to_string(line_number);
+    in.group = "stream";
+  } else if (in.source.find('\0') != std::string::npos) {
     in.name = "line-" + std::to_string(line_number);
     in.group = "stream";
   } else {
@@ -183,6 +231,9 @@ ShapeOutcome run_shape(const BatchInput& input, const BatchOptions& options) {
     o.timing = r.timing;
     o.ok = true;
   } catch (const InputError& e) {
+    o.exit_code = 2;
+    o.error = e.file().empty() ? label + ": " + e.what() : e.what();
+  } catch (const LimitError& e) {
     o.exit_code = 2;
     o.error = e.file().empty() ? label + ": " + e.what() : e.what();
   } catch (const GeometryError& e) {
@@ -317,7 +368,7 @@ struct ClassStats {
 };
 
 std::string picture(const GalleryEntry& e) {
-  return "<img class=\"shape\" src=\"" + html_escape(e.svg_path) + "\" alt=\"" + html_escape(e.name) +
+  return "<img class=\"shape\" src=\"" + html_escape(url_path(e.svg_path)) + "\" alt=\"" + html_escape(e.name) +
          "\" loading=\"lazy\" width=\"240\">";
 }
 
@@ -330,7 +381,7 @@ std::string batch_gallery(const std::string& title, const std::vector<GalleryEnt
     Tile t;
     t.title = e.name;
     t.group = e.group;
-    t.link = e.link;
+    t.link = url_path(e.link);
     stats[e.group].add(e);
     if (e.ok) {
       t.svg = picture(e);
@@ -364,7 +415,7 @@ std::string comparison_gallery(const std::string& title, const std::vector<Galle
         rows.push_back(std::move(r));
       }
       Tile& t = rows[it->second].cells[c];
-      t.link = e.link;
+      t.link = url_path(e.link);
       stats[c][e.group].add(e);
       if (e.ok) {
         t.svg = e.svg_path.empty() ? "" : picture(e);

@@ -231,21 +231,6 @@ json page_json(const Shape& shape, const ExploreData& data, const ExploreOptions
           {"palette", std::move(palette)}};
 }
 
-// JSON inside <script> must not contain "</": the escaped form is the same JSON.
-std::string script_safe(std::string s) {
-  std::string out;
-  out.reserve(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '<' && i + 1 < s.size() && s[i + 1] == '/') {
-      out += "<\\/";
-      ++i;
-    } else {
-      out += s[i];
-    }
-  }
-  return out;
-}
-
 // The template holds @TITLE@ once, then @DATA@ once. Both are located in the
 // template itself, so a title that spells a placeholder cannot move the data.
 std::string fill_template(const std::string& title, const std::string& data) {
@@ -267,7 +252,8 @@ std::string fill_template(const std::string& title, const std::string& data) {
 std::string explore_page(const Shape& shape, const ExploreData& data, const ExploreOptions& options) {
   if (data.alphas.empty() || data.taus.empty()) throw InputError("explore: no alpha samples or no tau stops");
   const std::string title = options.title.empty() ? "alphadecomp explore" : "alphadecomp explore: " + options.title;
-  return fill_template(html_escape(title), script_safe(page_json(shape, data, options).dump()));
+  return fill_template(html_escape(title), script_json(page_json(shape, data, options).dump(
+                                               -1, ' ', false, nlohmann::json::error_handler_t::replace)));
 }
 
 std::string explore_page(const Shape& shape, const ExploreOptions& options) {
