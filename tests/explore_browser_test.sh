@@ -2,7 +2,8 @@
 # Opens the explorer page in headless Chromium (issue 10): moves the alpha
 # slider and checks that the drawn bridges change, moves the tau slider and
 # checks that the component count shown is the one `alphadecomp decompose`
-# gives at that tau, and saves a screenshot.
+# gives at that tau, draws a page whose file name holds "<!--<script>", and
+# saves a screenshot.
 #   explore_browser_test.sh ALPHADECOMP_CLI OUT_DIR
 # Exits 77 (skipped) when chromium is not installed.
 set -euo pipefail
@@ -67,6 +68,20 @@ for t in 0.01 0.05 0.1 0.2 0.3 0.6; do
 done
 [ "$(printf '%s\n' "${counts[@]}" | sort -u | wc -l)" -ge 3 ] || fail "the component count did not change with tau: ${counts[*]}"
 [ "${counts[0]}" -gt "${counts[-1]}" ] || fail "raising tau did not lower the component count: ${counts[*]}"
+
+# A file name that once kept the page from drawing anything: "<!--<script>"
+# in the embedded JSON put the HTML parser into the script's double escaped
+# state. Every '<', '>', '&', U+2028 and U+2029 of the JSON is an escape.
+hostile="$out/<!--<script>-1 & $(printf '\342\200\250') it's \"quoted\".wkt"
+cp "$shape" "$hostile"
+hpage=$out/hostile-explore.html
+"$cli" explore "$hostile" -o "$hpage"
+hdom=$(chrome --virtual-time-budget=3000 --dump-dom "file://$hpage#ai=0")
+n_hostile=$(bridge_lines <<<"$hdom" | wc -l)
+[ "$n_hostile" = "$n_first" ] || fail "file name <!--<script>: page draws $n_hostile bridges, the plain one $n_first"
+grep -q '<h1 id="title">alphadecomp explore: &lt;!--&lt;script&gt;-1 &amp; ' <<<"$hdom" ||
+  fail "file name <!--<script>: the page's script did not set the title"
+echo "hostile file name: $n_hostile bridges drawn, title set"
 
 chrome --window-size=1400,1100 --virtual-time-budget=3000 --screenshot="$out/explore.png" "file://$page#ai=3&tau=0.05" >/dev/null
 [ -s "$out/explore.png" ] || fail "no screenshot"

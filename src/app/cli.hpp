@@ -1,10 +1,12 @@
 // Shared pieces of the subcommands: how an input is named and loaded, how the
-// alpha and tau options are spelled, and how outputs are written.
+// options are spelled and checked, and how outputs are written.
 #pragma once
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "alphadecomp/decompose.hpp"
 #include "alphadecomp/features.hpp"
@@ -16,11 +18,27 @@ namespace alphadecomp::cli {
 // What a subcommand does once its options are parsed; returns the exit code.
 using Action = std::function<int()>;
 
+// Checks of option values with messages in the option's terms: "--tau: must
+// be a number >= 0, got -1". lo_open excludes lo itself; hi may be infinity.
+CLI::Validator number_in(double lo, double hi, bool lo_open);
+// hi = kUnbounded: no upper bound but what a long long holds.
+inline constexpr long long kUnbounded = std::numeric_limits<long long>::max();
+CLI::Validator integer_in(long long lo, long long hi);
+
+// --max-vertices, --max-input-bytes, --max-image-pixels (limits.hpp).
+struct LimitArgs {
+  std::size_t max_vertices = LoadOptions{}.max_vertices;
+  std::uint64_t max_input_bytes = LoadOptions{}.max_input_bytes;
+  std::uint64_t max_image_pixels = LoadOptions{}.max_image_pixels;
+};
+void add_limits(CLI::App& cmd, LimitArgs& args);
+void apply_limits(const LimitArgs& args, LoadOptions& options);
+
 struct InputArgs {
   std::string path;
   std::string format;  // empty = by extension
   bool invert = false;
-  std::size_t max_vertices = LoadOptions{}.max_vertices;
+  LimitArgs limits;
 };
 void add_input(CLI::App& cmd, InputArgs& args);
 
@@ -43,12 +61,25 @@ struct AlphaArgs {
 void add_alpha(CLI::App& cmd, AlphaArgs& args);
 FeatureOptions feature_options(const AlphaArgs& args);
 Engine engine_from(const std::string& name);
+// The range of one alpha value (--alpha of bridges).
+CLI::Validator alpha_value();
 
+// --tau, spelled the same by every subcommand.
+void add_tau(CLI::App& cmd, double& tau, const std::string& help);
 // --tau, --solver and --max-cuts, spelled the same by every subcommand that decomposes.
 void add_cut_options(CLI::App& cmd, DecomposeOptions& options);
+void add_max_cuts(CLI::App& cmd, int& max_cuts);
+// -j, --jobs from `least` to kMaxJobs.
+void add_jobs(CLI::App& cmd, int& jobs, int least, const std::string& help);
 
-// "-" writes to stdout; anything else is written atomically.
-void write_output(const std::string& path, const std::string& content);
+// Before any work: InputError when two outputs name the same file or one
+// names the input (empty paths are outputs not asked for).
+void check_outputs(const std::vector<std::string>& paths, const std::string& input);
+// Writes the outputs with a path, all or none ("-" is stdout, written last).
+void write_all(const std::vector<OutputFile>& outputs);
+// Creates an output folder; InputError when the path is a file (or a
+// device), cannot be created or cannot be written into.
+void prepare_folder(const std::string& dir);
 
 // Registration of each subcommand; each sets `action` when it is chosen.
 void add_info(CLI::App& app, Action& action);

@@ -99,12 +99,37 @@ class StagedFile {
 
 int worst(int a, int b) { return a == 1 || b == 1 ? 1 : std::max(a, b); }
 
+// std::getline with a bound: false at the end of the input, and false with
+// failbit set (eof not set) when a line is longer than `limit` bytes.
+bool read_line(std::istream& in, std::string& line, std::uint64_t limit) {
+  line.clear();
+  std::streambuf* buf = in.rdbuf();
+  for (;;) {
+    const int c = buf->sbumpc();
+    if (c == std::char_traits<char>::eof()) {
+      in.setstate(std::ios::eofbit);
+      if (line.empty()) {
+        in.setstate(std::ios::failbit);
+        return false;
+      }
+      return true;
+    }
+    if (c == '\n') return true;
+    if (line.size() >= limit) {
+      in.setstate(std::ios::failbit);
+      return false;
+    }
+    line.push_back(static_cast<char>(c));
+  }
+}
+
 struct BatchArgs {
   std::vector<std::string> inputs;
   std::string out;
   int jobs = 0;
   AlphaArgs alpha;
   DecomposeOptions cuts;
+  LimitArgs limits;
   bool invert = false;
   bool no_svg = false;
   bool no_timing = false;
@@ -127,7 +152,9 @@ struct FolderRun {
 FolderRun run_folder(const std::vector<BatchInput>& inputs, const BatchOptions& bo, const BatchArgs& args,
                      const std::filesystem::path& dir, const std::string& link_prefix) {
   namespace fs = std::filesystem;
-  fs::create_directories(dir / "svg");
+  prepare_folder(dir.string());
+  if (bo.svg) prepare_folder((dir / "svg").string());
+  if (args.explore) prepare_folder((dir / "explore").string());
   StagedFile results(dir / "results.jsonl");
   StagedFile summary(dir / "summary.csv");
   summary.write(summary_csv_header());
@@ -161,9 +188,9 @@ FolderRun run_folder(const std::vector<BatchInput>& inputs, const BatchOptions& 
           InputArgs in;
           in.path = o.input.source;
           in.invert = args.invert;
+          in.limits = args.limits;
           const std::string link = "explore/" + o.input.name + ".html";
           try {
-            fs::create_directories(dir / "explore");
             write_file_atomic((dir / link).string(), explore_page(load_shape(in).shape, eo));
             e.link = link;
           } catch (const std::exception& x) {
@@ -199,8 +226,8 @@ void add_batch(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("batch", "Decompose many shapes in parallel: JSONL, CSV, SVGs and a gallery");
   auto args = std::make_shared<BatchArgs>();
   cmd->add_option("inputs", args->inputs, "Files, folders, or @list.txt files");
-  cmd->add_option("-o,--output", args->out, "Output folder");
-  cmd->add_option("-j,--jobs", args->jobs, "Parallel jobs; 0 = all cores")->check(CLI::Range(0, 1024))->capture_default_str();
+  cmd->add_option("-o,--output", args->out, "Output folder (required unless --stream)");
+  add_jobs(*cmd, args->jobs, 0, "Parallel jobs; 0 = all cores");
   add_alpha(*cmd, args->alpha);
   add_cut_options(*cmd, args->cuts);
   add_method(*cmd, args->method, args->acd_measure, args->acd_weights);
@@ -209,6 +236,7 @@ void add_batch(CLI::App& app, Action& action) {
                   "showing both side by side")
       ->check(CLI::IsMember({"alpha", "acd"}));
   cmd->add_flag("--invert", args->invert, "Images: swap foreground and background");
+  add_limits(*cmd, args->limits);
   cmd->add_flag("--explore", args->explore, "Also write OUTDIR/explore/<name>.html and link each gallery tile to it");
   cmd->add_flag("--no-svg", args->no_svg, "Do not draw the shapes");
   cmd->add_flag("--no-timing", args->no_timing, "Leave timing_ms out of the JSON lines");
@@ -222,6 +250,7 @@ void add_batch(CLI::App& app, Action& action) {
       bo.options.decompose = args->cuts;
       set_method(bo.options, args->method, args->acd_measure, args->acd_weights);
       bo.load.invert = args->invert;
+      apply_limits(args->limits, bo.load);
       bo.timing = !args->no_timing;
 
       if (args->stream) {
@@ -231,17 +260,31 @@ void add_batch(CLI::App& app, Action& action) {
         int code = 0;
         std::string line;
         std::size_t n = 0;
-        while (std::getline(std::cin, line)) {
+        while (read_line(std::cin, line, bo.load.max_input_bytes)) {
           ++n;
+          // A byte order mark may open the stream, as it may open a file.
+          if (n == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
           if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
           const ShapeOutcome o = run_shape(stream_input(line, n), bo);
           std::cout << o.json << std::flush;
           code = worst(code, o.exit_code);
         }
+        if (std::cin.fail() && !std::cin.eof()) {
+          // The line did not end within the limit: refuse it and stop, as
+          // there is no telling where the next input starts.
+          ++n;
+          const std::string name = "line-" + std::to_string(n);
+          const LimitError e("line " + std::to_string(n) + " is too long", "max-input-bytes",
+                             bo.load.max_input_bytes, "<stdin>");
+          std::cout << error_json(name, e.what()) << std::flush;
+          std::cerr << "alphadecomp: " << e.what() << "\n";
+          return 2;
+        }
         return code;
       }
-      if (args->out.empty()) throw CLI::RequiredError("--output");
+      if (args->out.empty()) throw InputError("batch: -o OUTDIR is required (or --stream)");
       if (args->inputs.empty()) throw InputError("batch: no inputs given");
+      prepare_folder(args->out);
       if (args->compare == args->method) throw InputError("batch: --compare names the method already chosen by --method");
       // Before any file is opened, so that an early Ctrl-C also leaves none half written.
       install_sigint();

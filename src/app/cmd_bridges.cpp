@@ -18,7 +18,7 @@ void add_bridges(CLI::App& app, Action& action) {
   add_input(*cmd, args->input);
   cmd->add_option("--alpha", args->alpha, "Alpha, as a fraction of the MEC diameter D")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(alpha_value());
   cmd->add_option("--engine", args->engine, "medial (default) or convolution (the paper's own route)")
       ->check(CLI::IsMember({"medial", "convolution"}))
       ->capture_default_str();
@@ -26,13 +26,13 @@ void add_bridges(CLI::App& app, Action& action) {
   cmd->add_option("--svg", args->svg, "Also draw the bridges (like the paper's Figs. 4-5)");
   cmd->callback([&action, args] {
     action = [args] {
+      check_outputs({args->out, args->svg}, args->input.path);
       const LoadedShape s = load_shape(args->input);
       const Engine engine = engine_from(args->engine);
       const auto found = bridges(s.shape, args->alpha, engine);
       const std::string json = bridges_json(s.shape, args->alpha, engine, found);
       const std::string svg = args->svg.empty() ? "" : bridges_svg(s.shape, args->alpha, found);
-      write_output(args->out, json);
-      if (!args->svg.empty()) write_output(args->svg, svg);
+      write_all({{args->out, json}, {args->svg, svg}});
       return 0;
     };
   });

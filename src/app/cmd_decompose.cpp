@@ -29,6 +29,7 @@ void add_decompose(CLI::App& app, Action& action) {
   cmd->add_flag("--check", args->check, "Run the invariant checker on the result; exit 1 if it fails");
   cmd->callback([&action, args] {
     action = [args] {
+      check_outputs({args->out, args->svg}, args->input.path);
       const LoadedShape s = load_shape(args->input);
       Options o;
       o.features = feature_options(args->alpha);
@@ -46,8 +47,7 @@ void add_decompose(CLI::App& app, Action& action) {
           decomposition_json(args->input.path, s.shape, r.features, o, r.decomposition, r.timing, ro);
       const std::string svg =
           args->svg.empty() ? "" : decomposition_svg(s.shape, r.features, r.decomposition, o.decompose.tau);
-      write_output(args->out, json);
-      if (!svg.empty()) write_output(args->svg, svg);
+      write_all({{args->out, json}, {args->svg, svg}});
       return 0;
     };
   });

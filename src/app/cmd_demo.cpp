@@ -19,13 +19,11 @@ void add_demo(CLI::App& app, Action& action) {
   auto args = std::make_shared<Args>();
   cmd->add_option("-o,--output", args->dir, "Output folder")->capture_default_str();
   add_alpha(*cmd, args->alpha);
-  cmd->add_option("--tau", args->tau, "Concavity tolerance, as a fraction of D")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  add_tau(*cmd, args->tau, "Concavity tolerance, as a fraction of D");
   cmd->callback([&action, args] {
     action = [args] {
       namespace fs = std::filesystem;
-      fs::create_directories(args->dir);
+      prepare_folder(args->dir);
       Options o;
       o.features = feature_options(args->alpha);
       o.decompose.tau = args->tau;

@@ -26,14 +26,15 @@ void add_eval(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"alpha", "acd"}))
       ->capture_default_str();
   add_alpha(*cmd, args->alpha);
-  cmd->add_option("--tau", args->tau, "Concavity tolerance, as a fraction of D")->check(CLI::NonNegativeNumber)->capture_default_str();
+  add_tau(*cmd, args->tau, "Concavity tolerance, as a fraction of D");
   cmd->add_option("-o,--output", args->out, "JSON report")->required();
   cmd->add_option("--html", args->html, "HTML report");
   cmd->add_option("--shape", args->shape, "Shape drawn in the HTML report (default: the first)");
-  cmd->add_option("-j,--jobs", args->jobs, "Threads")->check(CLI::Range(1, 1024))->capture_default_str();
+  add_jobs(*cmd, args->jobs, 1, "Threads");
   cmd->add_flag("--no-timing", args->no_timing, "Leave out the elapsed time");
   cmd->callback([&action, args] {
     action = [args]() -> int {
+      check_outputs({args->out, args->html}, "");
       EvalOptions eo;
       eo.methods.clear();
       eo.options.features = feature_options(args->alpha);
@@ -43,8 +44,7 @@ void add_eval(CLI::App& app, Action& action) {
       eo.jobs = args->jobs;
       const EvalReport r = evaluate_dataset(args->dataset, eo);
       for (const auto& p : r.problems) std::cerr << "eval: " << p << "\n";
-      write_output(args->out, eval_json(r, !args->no_timing));
-      if (!args->html.empty()) write_output(args->html, eval_html(r, args->shape));
+      write_all({{args->out, eval_json(r, !args->no_timing)}, {args->html, args->html.empty() ? "" : eval_html(r, args->shape)}});
       for (const auto& row : r.rows)
         std::cerr << "eval: " << row.name << " RI " << row.scores.rand_index << " GCE " << row.scores.gce << " LCE "
                   << row.scores.lce << " parts " << row.scores.part_diff << " (" << row.shapes << " shapes)\n";

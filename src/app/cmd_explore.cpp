@@ -1,6 +1,7 @@
 #include <filesystem>
 
 #include "alphadecomp/explore.hpp"
+#include "alphadecomp/limits.hpp"
 #include "app/cli.hpp"
 
 namespace alphadecomp::cli {
@@ -12,36 +13,33 @@ void add_explore(CLI::App& app, Action& action) {
     AlphaArgs alpha;
     ExploreOptions explore;
     std::string solver = "dp";
-    std::string out;
+    std::string out = "-";
   };
   auto args = std::make_shared<Args>();
   add_input(*cmd, args->input);
   add_alpha(*cmd, args->alpha);
-  cmd->add_option("--tau", args->explore.decompose.tau, "Where the tau slider starts, as a fraction of D")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  add_tau(*cmd, args->explore.decompose.tau, "Where the tau slider starts, as a fraction of D");
   cmd->add_option("--tau-min", args->explore.tau_min, "Smallest tau stop, as a fraction of D")
-      ->check(CLI::NonNegativeNumber)
+      ->check(number_in(0, std::numeric_limits<double>::infinity(), false))
       ->capture_default_str();
   cmd->add_option("--max-taus", args->explore.max_taus, "Most tau stops (one decomposition each)")
-      ->check(CLI::Range(2, 1000))
+      ->check(integer_in(2, kMaxExploreStops))
       ->capture_default_str();
   cmd->add_option("--max-alpha-views", args->explore.max_alpha_views, "Most alpha samples drawn")
-      ->check(CLI::Range(2, 1000))
+      ->check(integer_in(2, kMaxExploreStops))
       ->capture_default_str();
   cmd->add_option("--solver", args->solver, "dp or exact")->check(CLI::IsMember({"dp", "exact"}))->capture_default_str();
-  cmd->add_option("--max-cuts", args->explore.decompose.max_cuts, "Knapsack capacity n; -1 = automatic")
-      ->check(CLI::Range(-1, 1000000))
-      ->capture_default_str();
-  cmd->add_option("-o,--output", args->out, "HTML output file, - for stdout")->required();
+  add_max_cuts(*cmd, args->explore.decompose.max_cuts);
+  cmd->add_option("-o,--output", args->out, "HTML output file, - for stdout")->capture_default_str();
   cmd->callback([&action, args] {
     action = [args] {
+      check_outputs({args->out}, args->input.path);
       const LoadedShape s = load_shape(args->input);
       ExploreOptions o = args->explore;
       o.features = feature_options(args->alpha);
       o.decompose.solver = args->solver == "exact" ? Solver::Exact : Solver::DynamicProgram;
       if (o.title.empty()) o.title = std::filesystem::path(args->input.path).stem().string();
-      write_output(args->out, explore_page(s.shape, o));
+      write_all({{args->out, explore_page(s.shape, o)}});
       return 0;
     };
   });

@@ -17,23 +17,20 @@ void add_features(CLI::App& app, Action& action) {
   auto args = std::make_shared<Args>();
   add_input(*cmd, args->input);
   add_alpha(*cmd, args->alpha);
-  cmd->add_option("--tau", args->tau, "Concavity tolerance, as a fraction of D (marks intolerable minima)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  add_tau(*cmd, args->tau, "Concavity tolerance, as a fraction of D (marks intolerable minima)");
   cmd->add_option("-o,--output", args->out, "JSON output file, - for stdout")->capture_default_str();
   cmd->add_option("--svg", args->svg, "Draw the pocket minima (like the paper's Fig. 2)");
   cmd->add_option("--plot", args->plot, "Draw the persistence barcode");
   cmd->callback([&action, args] {
     action = [args] {
+      check_outputs({args->out, args->svg, args->plot}, args->input.path);
       const LoadedShape s = load_shape(args->input);
       const FeatureOptions fo = feature_options(args->alpha);
       const FeatureSet fs = features(s.shape, fo);
       const std::string json = features_json(args->input.path, s.shape, fs, fo, args->tau);
       const std::string svg = args->svg.empty() ? "" : features_svg(s.shape, fs, args->tau);
       const std::string plot = args->plot.empty() ? "" : persistence_svg(fs, args->tau);
-      write_output(args->out, json);
-      if (!svg.empty()) write_output(args->svg, svg);
-      if (!plot.empty()) write_output(args->plot, plot);
+      write_all({{args->out, json}, {args->svg, svg}, {args->plot, plot}});
       return 0;
     };
   });

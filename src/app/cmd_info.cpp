@@ -10,7 +10,7 @@ void add_info(CLI::App& app, Action& action) {
   cmd->callback([&action, args] {
     action = [args] {
       const LoadedShape s = load_shape(*args);
-      write_output("-", info_json(args->path, s.shape, s.input_vertices, s.polygons));
+      write_all({{"-", info_json(args->path, s.shape, s.input_vertices, s.polygons)}});
       return 0;
     };
   });

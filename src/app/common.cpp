@@ -1,11 +1,83 @@
+#include <unistd.h>
+
+#include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "alphadecomp/errors.hpp"
+#include "alphadecomp/limits.hpp"
 #include "app/cli.hpp"
 
 namespace alphadecomp::cli {
+namespace {
+
+std::string shortest(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+bool parse_number(const std::string& text, double& v) {
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  return ec == std::errc() && ptr == end && std::isfinite(v);
+}
+
+}  // namespace
+
+CLI::Validator number_in(double lo, double hi, bool lo_open) {
+  const bool bounded = hi != std::numeric_limits<double>::infinity();
+  const std::string range = bounded ? "in [" + shortest(lo) + ", " + shortest(hi) + "]"
+                                    : std::string(lo_open ? "> " : ">= ") + shortest(lo);
+  const std::string wanted = bounded ? "a number from " + shortest(lo) + " to " + shortest(hi) : "a number " + range;
+  return CLI::Validator(
+      [lo, hi, lo_open, wanted](std::string& text) -> std::string {
+        double v = 0;
+        if (!parse_number(text, v)) return "'" + text + "' is not a finite number";
+        if (v < lo || (lo_open && v == lo) || v > hi) return "must be " + wanted + ", got " + text;
+        return "";
+      },
+      range);
+}
+
+CLI::Validator integer_in(long long lo, long long hi) {
+  const bool bounded = hi < kUnbounded;
+  return CLI::Validator(
+      [lo, hi, bounded](std::string& text) -> std::string {
+        long long v = 0;
+        const char* end = text.data() + text.size();
+        auto [ptr, ec] = std::from_chars(text.data(), end, v);
+        const bool whole = ec == std::errc() && ptr == end;
+        if (!whole || v < lo || v > hi)
+          return (bounded ? "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi)
+                          : "must be an integer >= " + std::to_string(lo)) +
+                 ", got " + text;
+        return "";
+      },
+      bounded ? "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]" : ">= " + std::to_string(lo));
+}
+
+void add_limits(CLI::App& cmd, LimitArgs& args) {
+  cmd.add_option("--max-vertices", args.max_vertices, "Refuse inputs with more vertices than this, in all")
+      ->capture_default_str()
+      ->check(integer_in(1, std::numeric_limits<int>::max()));
+  cmd.add_option("--max-input-bytes", args.max_input_bytes, "Refuse input files larger than this")
+      ->capture_default_str()
+      ->check(integer_in(1, kUnbounded));
+  cmd.add_option("--max-image-pixels", args.max_image_pixels,
+                 "Refuse images with more pixels than this (width x height, from the header)")
+      ->capture_default_str()
+      ->check(integer_in(1, kUnbounded));
+}
+
+void apply_limits(const LimitArgs& args, LoadOptions& o) {
+  o.max_vertices = args.max_vertices;
+  o.max_input_bytes = args.max_input_bytes;
+  o.max_image_pixels = args.max_image_pixels;
+}
 
 void add_input(CLI::App& cmd, InputArgs& args) {
   cmd.add_option("input", args.path, "Input file (.poly .wkt .geojson .json .png .gif .pgm .bmp), or - for stdin")
@@ -13,16 +85,14 @@ void add_input(CLI::App& cmd, InputArgs& args) {
   cmd.add_option("--format", args.format, "Input format when it cannot come from the extension")
       ->check(CLI::IsMember({"poly", "wkt", "geojson", "json", "image"}));
   cmd.add_flag("--invert", args.invert, "Images: swap foreground and background");
-  cmd.add_option("--max-vertices", args.max_vertices, "Refuse inputs with more vertices than this, in all")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  add_limits(cmd, args.limits);
 }
 
 LoadOptions load_options(const InputArgs& args) {
   LoadOptions o;
   if (!args.format.empty()) o.format = format_from_name(args.format);
   o.invert = args.invert;
-  o.max_vertices = args.max_vertices;
+  apply_limits(args.limits, o);
   return o;
 }
 
@@ -53,31 +123,45 @@ LoadedShape load_shape(const InputArgs& args) {
   return out;
 }
 
-void add_cut_options(CLI::App& cmd, DecomposeOptions& options) {
-  cmd.add_option("--tau", options.tau, "Concavity tolerance, as a fraction of D")
-      ->check(CLI::NonNegativeNumber)
+void add_tau(CLI::App& cmd, double& tau, const std::string& help) {
+  cmd.add_option("--tau", tau, help)
+      ->check(number_in(0, std::numeric_limits<double>::infinity(), false))
       ->capture_default_str();
+}
+
+void add_cut_options(CLI::App& cmd, DecomposeOptions& options) {
+  add_tau(cmd, options.tau, "Concavity tolerance, as a fraction of D");
   cmd.add_option_function<std::string>(
          "--solver",
          [&options](const std::string& name) { options.solver = name == "exact" ? Solver::Exact : Solver::DynamicProgram; },
          "dp: the paper's knapsack dynamic program; exact: 0/1 program in GLPK")
       ->check(CLI::IsMember({"dp", "exact"}))
       ->default_str("dp");
-  cmd.add_option("--max-cuts", options.max_cuts, "Knapsack capacity n; -1 = the smallest n that resolves every minimum")
-      ->check(CLI::Range(-1, 1000000))
+  add_max_cuts(cmd, options.max_cuts);
+}
+
+void add_max_cuts(CLI::App& cmd, int& max_cuts) {
+  cmd.add_option("--max-cuts", max_cuts, "Knapsack capacity n; -1 = the smallest n that resolves every minimum")
+      ->check(integer_in(-1, kMaxCuts))
       ->capture_default_str();
 }
 
+void add_jobs(CLI::App& cmd, int& jobs, int least, const std::string& help) {
+  cmd.add_option("-j,--jobs", jobs, help)->check(integer_in(least, kMaxJobs))->capture_default_str();
+}
+
+CLI::Validator alpha_value() { return number_in(kMinAlpha, kMaxAlpha, false); }
+
 void add_alpha(CLI::App& cmd, AlphaArgs& args) {
   cmd.add_option("--alpha-min", args.alpha_min, "Smallest alpha, as a fraction of D")
-      ->check(CLI::PositiveNumber)
+      ->check(alpha_value())
       ->capture_default_str();
   cmd.add_option("--alpha-max", args.alpha_max, "Largest alpha, as a fraction of D")
-      ->check(CLI::PositiveNumber)
+      ->check(alpha_value())
       ->capture_default_str();
   cmd.add_option("--alpha-steps", args.alpha_steps,
                  "Number of geometric alpha samples; 0 = continuous (every event of the medial axis)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(integer_in(0, kMaxAlphaSamples))
       ->capture_default_str();
   cmd.add_option("--alphas", args.alphas, "Explicit alpha samples, comma-separated (overrides the range)");
   cmd.add_option("--engine", args.engine, "Bridge engine")
@@ -97,16 +181,13 @@ FeatureOptions feature_options(const AlphaArgs& args) {
     std::stringstream ss(args.alphas);
     std::string item;
     while (std::getline(ss, item, ',')) {
-      std::size_t used = 0;
       double a = 0;
-      try {
-        a = std::stod(item, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != item.size() || !std::isfinite(a) || a <= 0) {
-        throw InputError("--alphas: '" + item + "' is not a positive number");
-      }
+      if (!parse_number(item, a) || a <= 0) throw InputError("--alphas: '" + item + "' is not a positive number");
+      if (a < kMinAlpha || a > kMaxAlpha)
+        throw InputError("--alphas: must be numbers from " + shortest(kMinAlpha) + " to " + shortest(kMaxAlpha) +
+                         ", got " + item);
+      if (o.alphas.size() == static_cast<std::size_t>(kMaxAlphaSamples))
+        throw InputError("--alphas: more than the " + std::to_string(kMaxAlphaSamples) + " samples supported");
       o.alphas.push_back(a);
     }
   }
@@ -116,12 +197,25 @@ FeatureOptions feature_options(const AlphaArgs& args) {
   return o;
 }
 
-void write_output(const std::string& path, const std::string& content) {
-  if (path == "-") {
-    std::cout << content << std::flush;
-  } else {
-    write_file_atomic(path, content);
-  }
+void check_outputs(const std::vector<std::string>& paths, const std::string& input) {
+  check_output_paths(paths, {input});
+}
+
+void write_all(const std::vector<OutputFile>& outputs) {
+  std::vector<OutputFile> wanted;
+  for (const OutputFile& o : outputs)
+    if (!o.path.empty()) wanted.push_back(o);
+  write_outputs(wanted);
+}
+
+void prepare_folder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto status = fs::status(dir, ec);
+  if (fs::exists(status) && !fs::is_directory(status)) throw InputError("the output is not a folder", dir);
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError("cannot create the output folder: " + ec.message(), dir);
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) throw InputError("cannot write into the output folder", dir);
 }
 
 }  // namespace alphadecomp::cli
