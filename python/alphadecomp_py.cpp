@@ -7,13 +7,17 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "alphadecomp/alphadecomp.hpp"
 #include "alphadecomp/demo.hpp"
+#include "alphadecomp/limits.hpp"
 #include "alphadecomp/svg.hpp"
 
 namespace py = pybind11;
@@ -24,8 +28,10 @@ namespace {
 // ---------------------------------------------------------------- errors
 
 // Owned by the module for the life of the interpreter.
+PyObject* g_error = nullptr;
 PyObject* g_input_error = nullptr;
 PyObject* g_geometry_error = nullptr;
+PyObject* g_limit_error = nullptr;
 
 // The exception carries what the CLI prints (e.what()) plus the structured
 // place, so scripts need not parse the message.
@@ -50,6 +56,21 @@ void translate_errors(std::exception_ptr p) {
     a["boundary"] = e.boundary();
     a["vertex"] = e.vertex();
     raise_with_attributes(g_geometry_error, e.what(), a);
+  } catch (const LimitError& e) {
+    // The keyword argument that raises the limit, as Python spells it.
+    std::string keyword = e.limit();
+    for (char& c : keyword)
+      if (c == '-') c = '_';
+    const std::string what = (e.file().empty() ? "" : e.file() + ": ") + e.message() + " (the limit is " +
+                             std::to_string(e.bound()) + "; " + keyword + "= raises it)";
+    py::dict a;
+    a["file"] = e.file();
+    a["limit"] = keyword;
+    a["bound"] = e.bound();
+    a["message"] = e.message();
+    raise_with_attributes(g_limit_error, what.c_str(), a);
+  } catch (const Error& e) {
+    raise_with_attributes(g_error, e.what(), py::dict());
   }
 }
 
@@ -132,9 +153,81 @@ Shape shape_from(const py::object& outer, const py::object& holes) {
   return normalize(p);
 }
 
+// ---------------------------------------------------------------- option values
+
+// Every option arrives as a Python object and is checked here, so that a
+// value of the wrong type or out of its range raises InputError naming the
+// option, as the CLI's checks do, not pybind11's TypeError or RuntimeError.
+
+std::string type_of(const py::handle& obj) { return py::str(py::type::of(obj).attr("__name__")).cast<std::string>(); }
+
+std::string repr_of(const py::handle& obj) {
+  std::string r = py::repr(obj).cast<std::string>();
+  return r.size() > 40 ? r.substr(0, 40) + "..." : r;
+}
+
+long long integer_option(const py::handle& obj, const std::string& name, long long lo, long long hi) {
+  const std::string wanted = "an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+  // bool is an int to Python, but True steps is a mistake, not 1.
+  if (py::isinstance<py::bool_>(obj) || !py::hasattr(obj, "__index__"))
+    throw InputError(name + ": expected " + wanted + ", got " + type_of(obj) + " " + repr_of(obj));
+  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(obj.ptr()));
+  if (!index) throw py::error_already_set();
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+  if (overflow != 0 || v < lo || v > hi) throw InputError(name + ": must be " + wanted + ", got " + repr_of(obj));
+  return v;
+}
+
+// A finite float from a Python or numpy number (not a bool, not a string).
+double number_option(const py::handle& obj, const std::string& name) {
+  if (py::isinstance<py::bool_>(obj) || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj) ||
+      !(py::hasattr(obj, "__float__") || py::hasattr(obj, "__index__")))
+    throw InputError(name + ": expected a number, got " + type_of(obj) + " " + repr_of(obj));
+  const double v = PyFloat_AsDouble(obj.ptr());
+  if (v == -1.0 && PyErr_Occurred()) {
+    PyErr_Clear();
+    throw InputError(name + ": expected a number, got " + repr_of(obj));
+  }
+  if (!std::isfinite(v)) throw InputError(name + ": must be a finite number, got " + repr_of(obj));
+  return v;
+}
+
+double number_option(const py::handle& obj, const std::string& name, double lo, double hi) {
+  const double v = number_option(obj, name);
+  if (v < lo || v > hi) {
+    std::ostringstream range;
+    range << "from " << lo << " to " << hi;
+    throw InputError(name + ": must be a number " + range.str() + ", got " + repr_of(obj));
+  }
+  return v;
+}
+
+std::string text_option(const py::handle& obj, const std::string& name) {
+  if (!py::isinstance<py::str>(obj)) throw InputError(name + ": expected a string, got " + type_of(obj) + " " + repr_of(obj));
+  return obj.cast<std::string>();
+}
+
+bool flag_option(const py::handle& obj, const std::string& name) {
+  if (py::isinstance<py::bool_>(obj)) return obj.cast<bool>();
+  // numpy.bool_ is not a Python bool.
+  if (type_of(obj) == "bool_" || type_of(obj) == "bool") return PyObject_IsTrue(obj.ptr()) == 1;
+  throw InputError(name + ": expected True or False, got " + type_of(obj) + " " + repr_of(obj));
+}
+
+double tau_option(const py::handle& obj) {
+  const double tau = number_option(obj, "tau");
+  if (tau < 0) throw InputError("tau: must be a number >= 0, got " + repr_of(obj));
+  return tau;
+}
+
+// SVG widths are only written into the text, but must make a picture.
+double width_option(const py::handle& obj) { return number_option(obj, "width", 1, 1e6); }
+
 // ---------------------------------------------------------------- option names
 
-Engine engine_from(const std::string& name) {
+Engine engine_from(const py::handle& obj) {
+  const std::string name = text_option(obj, "engine");
   if (name == "medial") return Engine::Medial;
   if (name == "convolution") return Engine::Convolution;
   throw InputError("engine: '" + name + "' is not one of medial, convolution");
@@ -142,56 +235,54 @@ Engine engine_from(const std::string& name) {
 
 const char* engine_name(Engine e) { return e == Engine::Medial ? "medial" : "convolution"; }
 
-Solver solver_from(const std::string& name) {
+Solver solver_from(const py::handle& obj) {
+  const std::string name = text_option(obj, "solver");
   if (name == "dp") return Solver::DynamicProgram;
   if (name == "exact") return Solver::Exact;
   throw InputError("solver: '" + name + "' is not one of dp, exact");
 }
 
-Method method_from(const std::string& name) {
+Method method_from(const py::handle& obj) {
+  const std::string name = text_option(obj, "method");
   if (name == "alpha") return Method::Alpha;
   if (name == "acd") return Method::Acd;
   throw InputError("method: '" + name + "' is not one of alpha, acd");
 }
 
-double finite_number(const py::handle& obj, const std::string& what) {
-  double v = 0;
-  try {
-    v = py::cast<double>(obj);
-  } catch (const py::cast_error&) {
-    throw InputError(what + ": expected a number");
-  }
-  return v;
+double alpha_option(const py::handle& obj, const std::string& name) {
+  return number_option(obj, name, kMinAlpha, kMaxAlpha);
 }
 
 // alpha: one number (a single sample) or (min, max) sampled geometrically in
 // `steps` samples (None: the library's default; 0: continuous). `alphas`, when
 // given, lists the samples explicitly and overrides both.
 FeatureOptions feature_options(const py::object& alpha, const py::object& steps, const py::object& alphas,
-                               const std::string& engine) {
+                               const py::object& engine) {
   FeatureOptions o;
   o.engine = engine_from(engine);
-  if (!steps.is_none()) o.alpha_steps = py::cast<int>(steps);
+  if (!steps.is_none()) o.alpha_steps = static_cast<int>(integer_option(steps, "steps", 0, kMaxAlphaSamples));
   if (!alphas.is_none()) {
-    for (const py::handle a : alphas) o.alphas.push_back(finite_number(a, "alphas"));
-    if (o.alphas.empty()) throw InputError("alphas: expected at least one sample");
-  } else if (py::isinstance<py::float_>(alpha) || py::isinstance<py::int_>(alpha)) {
-    o.alphas = {alpha.cast<double>()};
-  } else {
-    if (!py::isinstance<py::sequence>(alpha) || py::len(alpha) != 2) {
-      throw InputError("alpha: expected a number or a (min, max) pair");
+    if (py::isinstance<py::str>(alphas) || !py::isinstance<py::iterable>(alphas))
+      throw InputError("alphas: expected a list of numbers, got " + type_of(alphas));
+    // An endless iterator is read no further than the limit.
+    for (const py::handle a : alphas) {
+      if (o.alphas.size() == static_cast<std::size_t>(kMaxAlphaSamples))
+        throw InputError("alphas: more than the " + std::to_string(kMaxAlphaSamples) + " samples supported");
+      o.alphas.push_back(alpha_option(a, "alphas"));
     }
+    if (o.alphas.empty()) throw InputError("alphas: expected at least one sample");
+  } else if (!py::isinstance<py::str>(alpha) && !py::isinstance<py::sequence>(alpha)) {
+    o.alphas = {alpha_option(alpha, "alpha")};
+  } else {
+    if (py::isinstance<py::str>(alpha) || py::len(alpha) != 2)
+      throw InputError("alpha: expected a number or a (min, max) pair");
     const auto range = alpha.cast<py::sequence>();
-    o.alpha_min = finite_number(range[0], "alpha");
-    o.alpha_max = finite_number(range[1], "alpha");
+    o.alpha_min = alpha_option(range[0], "alpha");
+    o.alpha_max = alpha_option(range[1], "alpha");
   }
   // Fails here, before any geometry, with the library's own message.
   alpha_samples(o);
   return o;
-}
-
-void require_tau(double tau) {
-  if (!std::isfinite(tau) || tau < 0) throw InputError("tau: must be a finite number >= 0");
 }
 
 // ---------------------------------------------------------------- results
@@ -216,12 +307,6 @@ struct PyBridges {
   std::vector<AlphaBridge> bridges;
 };
 
-ReportOptions report_options(int indent, bool timing) {
-  ReportOptions r;
-  r.indent = indent;
-  r.timing = timing;
-  return r;
-}
 
 double method_tau(const Options& o) { return o.method == Method::Acd ? o.acd.tau : o.decompose.tau; }
 
@@ -274,19 +359,19 @@ std::vector<Feature> intolerable(const FeatureSet& fs, double tau) {
 
 // ---------------------------------------------------------------- entry points
 
-PyDecomposition run_decompose(const py::object& outer, const py::object& holes, const py::object& alpha, double tau,
-                              const std::string& method, const py::object& steps, const std::string& solver,
-                              const std::string& engine, const py::object& alphas, int max_cuts,
-                              const std::string& acd_measure) {
+PyDecomposition run_decompose(const py::object& outer, const py::object& holes, const py::object& alpha,
+                              const py::object& tau, const py::object& method, const py::object& steps,
+                              const py::object& solver, const py::object& engine, const py::object& alphas,
+                              const py::object& max_cuts, const py::object& acd_measure) {
   PyDecomposition d;
-  require_tau(tau);
+  const double t = tau_option(tau);
   d.options.method = method_from(method);
   d.options.features = feature_options(alpha, steps, alphas, engine);
-  d.options.decompose.tau = tau;
+  d.options.decompose.tau = t;
   d.options.decompose.solver = solver_from(solver);
-  d.options.decompose.max_cuts = max_cuts;
-  d.options.acd.tau = tau;
-  d.options.acd.measure = acd_measure_from_name(acd_measure);
+  d.options.decompose.max_cuts = static_cast<int>(integer_option(max_cuts, "max_cuts", -1, kMaxCuts));
+  d.options.acd.tau = t;
+  d.options.acd.measure = acd_measure_from_name(text_option(acd_measure, "acd_measure"));
   d.shape = shape_from(outer, holes);
   py::gil_scoped_release unlocked;
   d.result = decompose(d.shape, d.options);
@@ -294,10 +379,10 @@ PyDecomposition run_decompose(const py::object& outer, const py::object& holes, 
 }
 
 PyFeatures run_features(const py::object& outer, const py::object& holes, const py::object& alpha,
-                        const py::object& steps, double tau, const std::string& engine, const py::object& alphas) {
+                        const py::object& steps, const py::object& tau, const py::object& engine,
+                        const py::object& alphas) {
   PyFeatures f;
-  require_tau(tau);
-  f.tau = tau;
+  f.tau = tau_option(tau);
   f.options = feature_options(alpha, steps, alphas, engine);
   f.shape = shape_from(outer, holes);
   py::gil_scoped_release unlocked;
@@ -305,29 +390,50 @@ PyFeatures run_features(const py::object& outer, const py::object& holes, const 
   return f;
 }
 
-PyBridges run_bridges(const py::object& outer, const py::object& holes, double alpha, const std::string& engine) {
+PyBridges run_bridges(const py::object& outer, const py::object& holes, const py::object& alpha,
+                      const py::object& engine) {
   PyBridges b;
   b.engine = engine_from(engine);
-  if (!std::isfinite(alpha) || alpha <= 0) throw InputError("alpha: must be a finite number > 0");
-  b.alpha = alpha;
+  b.alpha = alpha_option(alpha, "alpha");
   b.shape = shape_from(outer, holes);
   py::gil_scoped_release unlocked;
-  b.bridges = bridges(b.shape, alpha, b.engine);
+  b.bridges = bridges(b.shape, b.alpha, b.engine);
   return b;
 }
 
-py::list run_load(const py::object& path, const py::object& format, bool invert, std::size_t max_vertices) {
-  const auto file = py::module_::import("os").attr("fspath")(path).cast<std::string>();
+constexpr long long kHugeLimit = 1LL << 62;
+
+py::list run_load(const py::object& path, const py::object& format, const py::object& invert,
+                  const py::object& max_vertices, const py::object& max_input_bytes,
+                  const py::object& max_image_pixels) {
+  std::string file;
+  try {
+    file = py::module_::import("os").attr("fspath")(path).cast<std::string>();
+  } catch (const py::error_already_set&) {
+    throw InputError("path: expected a str or os.PathLike, got " + type_of(path));
+  } catch (const py::cast_error&) {
+    throw InputError("path: expected a str or os.PathLike, got " + type_of(path));
+  }
   LoadOptions o;
-  if (!format.is_none()) o.format = format_from_name(format.cast<std::string>());
-  o.invert = invert;
-  o.max_vertices = max_vertices;
+  if (!format.is_none()) o.format = format_from_name(text_option(format, "format"));
+  o.invert = flag_option(invert, "invert");
+  o.max_vertices = static_cast<std::size_t>(integer_option(max_vertices, "max_vertices", 1, INT32_MAX));
+  o.max_input_bytes = static_cast<std::uint64_t>(integer_option(max_input_bytes, "max_input_bytes", 1, kHugeLimit));
+  o.max_image_pixels =
+      static_cast<std::uint64_t>(integer_option(max_image_pixels, "max_image_pixels", 1, kHugeLimit));
   PolygonSet polygons;
   {
     py::gil_scoped_release unlocked;
     polygons = load(file, o);
   }
   return polygons_to(polygons);
+}
+
+ReportOptions report_options(const py::handle& indent, const py::handle& timing) {
+  ReportOptions r;
+  r.indent = static_cast<int>(integer_option(indent, "indent", -1, kMaxJsonIndent));
+  r.timing = flag_option(timing, "timing");
+  return r;
 }
 
 // ---------------------------------------------------------------- bindings
@@ -347,11 +453,14 @@ void bind_shape(py::module_& m) {
       .def_property_readonly("vertex_count", [](const Shape& s) { return s.polygon.vertex_count(); })
       .def_property_readonly("area", [](const Shape& s) { return area(s.polygon); })
       .def_property_readonly("reflex_vertices", [](const Shape& s) { return reflex_vertex_count(s.polygon); })
-      .def("boundary", [](const Shape& s, std::size_t k) {
-            if (k >= s.polygon.boundary_count()) throw py::index_error("boundary index out of range");
-            return ring_to(s.polygon.boundary(k));
+      .def("boundary", [](const Shape& s, const py::object& k) {
+            const auto n = static_cast<long long>(s.polygon.boundary_count());
+            const long long i = integer_option(k, "k", LLONG_MIN, LLONG_MAX);
+            if (i < 0 || i >= n) throw py::index_error("boundary index out of range");
+            return ring_to(s.polygon.boundary(static_cast<std::size_t>(i)));
           }, py::arg("k"))
-      .def("svg", [](const Shape& s, double width) { return polygon_svg(s.polygon, width); }, py::arg("width") = 480.0)
+      .def("svg", [](const Shape& s, const py::object& width) { return polygon_svg(s.polygon, width_option(width)); },
+           py::arg("width") = 480.0)
       .def("__repr__", [](const Shape& s) {
         return "<alphadecomp.Shape vertices=" + std::to_string(s.polygon.vertex_count()) +
                " holes=" + std::to_string(s.polygon.holes.size()) + " diameter=" + py::repr(py::float_(s.diameter)).cast<std::string>() + ">";
@@ -435,13 +544,15 @@ void bind_results(py::module_& m) {
         return d.options.method == Method::Acd ? "acd" : "alpha";
       })
       .def_property_readonly("tau", [](const PyDecomposition& d) { return method_tau(d.options); })
-      .def("json", [](const PyDecomposition& d, const std::string& input, int indent, bool timing) {
-            return decomposition_json(input, d.shape, d.result.features, d.options, d.result.decomposition,
+      .def("json", [](const PyDecomposition& d, const py::object& input, const py::object& indent,
+                      const py::object& timing) {
+            return decomposition_json(text_option(input, "input"), d.shape, d.result.features, d.options, d.result.decomposition,
                                       d.result.timing, report_options(indent, timing));
           }, py::arg("input") = "", py::arg("indent") = 2, py::arg("timing") = true,
           "the CLI's decompose report; indent=-1 writes one line")
-      .def("svg", [](const PyDecomposition& d, double width) {
-            return decomposition_svg(d.shape, d.result.features, d.result.decomposition, method_tau(d.options), width);
+      .def("svg", [](const PyDecomposition& d, const py::object& width) {
+            return decomposition_svg(d.shape, d.result.features, d.result.decomposition, method_tau(d.options),
+                                     width_option(width));
           }, py::arg("width") = 520.0)
       .def("check", [](const PyDecomposition& d) {
             py::gil_scoped_release unlocked;
@@ -462,13 +573,16 @@ void bind_results(py::module_& m) {
                              "by concavity, descending")
       .def_property_readonly("intolerable_minima", [](const PyFeatures& f) { return intolerable(f.features, f.tau); })
       .def_property_readonly("alphas", [](const PyFeatures& f) { return f.features.alphas; })
-      .def("json", [](const PyFeatures& f, const std::string& input, int indent) {
-            return features_json(input, f.shape, f.features, f.options, f.tau, report_options(indent, true));
+      .def("json", [](const PyFeatures& f, const py::object& input, const py::object& indent) {
+            return features_json(text_option(input, "input"), f.shape, f.features, f.options, f.tau,
+                                 report_options(indent, py::bool_(true)));
           }, py::arg("input") = "", py::arg("indent") = 2)
-      .def("svg", [](const PyFeatures& f, double width) { return features_svg(f.shape, f.features, f.tau, width); },
+      .def("svg", [](const PyFeatures& f, const py::object& width) {
+            return features_svg(f.shape, f.features, f.tau, width_option(width));
+          },
            py::arg("width") = 520.0)
-      .def("persistence_svg", [](const PyFeatures& f, double width) {
-            return persistence_svg(f.features, f.tau, width);
+      .def("persistence_svg", [](const PyFeatures& f, const py::object& width) {
+            return persistence_svg(f.features, f.tau, width_option(width));
           }, py::arg("width") = 520.0)
       .def("__len__", [](const PyFeatures& f) { return f.features.features.size(); })
       .def("__getitem__", [](const PyFeatures& f, py::ssize_t i) {
@@ -484,12 +598,16 @@ void bind_results(py::module_& m) {
       .def_property_readonly("radius", [](const PyBridges& b) { return b.alpha * b.shape.diameter / 2; })
       .def_property_readonly("engine", [](const PyBridges& b) { return engine_name(b.engine); })
       .def_readonly("bridges", &PyBridges::bridges)
-      .def("json", [](const PyBridges& b, int indent) {
-            return bridges_json(b.shape, b.alpha, b.engine, b.bridges, report_options(indent, true));
+      .def("json", [](const PyBridges& b, const py::object& indent) {
+            return bridges_json(b.shape, b.alpha, b.engine, b.bridges, report_options(indent, py::bool_(true)));
           }, py::arg("indent") = 2)
-      .def("svg", [](const PyBridges& b, double width) { return bridges_svg(b.shape, b.alpha, b.bridges, width); },
+      .def("svg", [](const PyBridges& b, const py::object& width) {
+            return bridges_svg(b.shape, b.alpha, b.bridges, width_option(width));
+          },
            py::arg("width") = 520.0)
-      .def("check", [](const PyBridges& b, double tol) { return check_bridges(b.shape, b.alpha, b.bridges, tol); },
+      .def("check", [](const PyBridges& b, const py::object& tol) {
+            return check_bridges(b.shape, b.alpha, b.bridges, number_option(tol, "tol", 0, 1));
+          },
            py::arg("tol") = 1e-9, "'' when every bridge circle is empty and touches P at a and b")
       .def("__len__", [](const PyBridges& b) { return b.bridges.size(); })
       .def("__getitem__", [](const PyBridges& b, py::ssize_t i) {
@@ -528,12 +646,14 @@ void bind_functions(py::module_& m) {
         py::arg("engine") = "medial", "The alpha-bridges at one alpha (a fraction of D), in canonical order.");
 
   m.def("load", &run_load, py::arg("path"), py::arg("format") = py::none(), py::arg("invert") = false,
-        py::arg("max_vertices") = LoadOptions{}.max_vertices,
+        py::arg("max_vertices") = LoadOptions{}.max_vertices, py::arg("max_input_bytes") = LoadOptions{}.max_input_bytes,
+        py::arg("max_image_pixels") = LoadOptions{}.max_image_pixels,
         "Every polygon in a .poly, .wkt, .geojson, .json (shape-structure) or image file, as written\n"
         "(not normalised): a list of (outer, holes). format: 'poly', 'wkt', 'geojson', 'json', 'image'\n"
         "when the extension does not tell.");
 
-  m.def("demo_shape", [](const std::string& name) { return polygon_to(demo_shape(name).polygon); }, py::arg("name"),
+  m.def("demo_shape", [](const py::object& name) { return polygon_to(demo_shape(text_option(name, "name")).polygon); },
+        py::arg("name"),
         "A built-in sample shape as (outer, holes).");
   m.def("demo_shape_names", &demo_shape_names);
 }
@@ -544,14 +664,21 @@ PYBIND11_MODULE(alphadecomp, m) {
   m.doc() = "alpha-decomposition of polygons into natural parts (Lu, Lien, Ghosh, Amato, C&G 36, 2012)";
   m.attr("__version__") = ALPHADECOMP_VERSION;
 
-  g_input_error = PyErr_NewExceptionWithDoc("alphadecomp.InputError",
-                                            "Bad input: a malformed file or a polygon that cannot be used.",
-                                            PyExc_ValueError, nullptr);
+  g_error = PyErr_NewExceptionWithDoc("alphadecomp.Error", "What alphadecomp refuses: the base of its errors.",
+                                      PyExc_ValueError, nullptr);
+  g_input_error = PyErr_NewExceptionWithDoc(
+      "alphadecomp.InputError", "Bad input: a malformed file, a polygon that cannot be used, a bad option value.",
+      g_error, nullptr);
   g_geometry_error = PyErr_NewExceptionWithDoc("alphadecomp.GeometryError",
-                                               "Geometry that violates a stage's precondition.", PyExc_ValueError,
-                                               nullptr);
+                                               "Geometry that violates a stage's precondition.", g_error, nullptr);
+  g_limit_error = PyErr_NewExceptionWithDoc(
+      "alphadecomp.LimitError",
+      "An input over a resource limit; its `limit` names the keyword argument of load() that raises it.", g_error,
+      nullptr);
+  m.add_object("Error", py::handle(g_error));
   m.add_object("InputError", py::handle(g_input_error));
   m.add_object("GeometryError", py::handle(g_geometry_error));
+  m.add_object("LimitError", py::handle(g_limit_error));
   py::register_exception_translator(&translate_errors);
 
   bind_shape(m);
