@@ -174,6 +174,30 @@ TEST(HostileLimits, AStreamLineLongerThanTheLimitStopsTheStream) {
       << r.out;
 }
 
+TEST(HostileLimits, AListFileIsReadNoFurtherThanTheInputLimit) {
+  TempDir t;
+  expect_one_line_error(cli("batch @/dev/zero -o " + quoted(t.path() / "out") + " --max-input-bytes 100000"),
+                        "/dev/zero: input is too large");
+}
+
+// 256 threads reserve 2 GB of stacks: under a low address-space limit the
+// batch runs on the threads that could start (it aborted with "terminate
+// called without an active exception").
+TEST(HostileLimits, ManyJobsUnderALowAddressSpaceLimitStillFinish) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer needs more address space than the limit";
+#else
+  TempDir t;
+  std::string inputs;
+  for (int i = 0; i < 300; ++i) inputs += " " + quoted(t.write("s-" + std::to_string(i) + ".wkt", kElbow));
+  const ShellRun r = run_shell("ulimit -v 1000000; " + std::string(ALPHADECOMP_CLI) + " batch" + inputs + " -o " +
+                               quoted(t.path() / "out") + " -j 256 --no-svg");
+  EXPECT_EQ(r.code, 0) << r.out;
+  std::ifstream results(t.path() / "out" / "results.jsonl");
+  EXPECT_EQ(std::count(std::istreambuf_iterator<char>(results), {}, '\n'), 300);
+#endif
+}
+
 // ---------------------------------------------------------------- outputs
 
 TEST(HostileOutputs, AllOutputsOfARunOrNone) {

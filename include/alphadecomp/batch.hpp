@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "alphadecomp/alphadecomp.hpp"
+#include "alphadecomp/limits.hpp"
 
 namespace alphadecomp {
 
@@ -19,9 +20,11 @@ struct BatchInput {
 };
 
 // Files, folders (their supported files, sorted by name, not recursive) and
-// list files (@list.txt: one path per line, # comments), in the order given.
-// Throws InputError for a path that does not exist.
-std::vector<BatchInput> expand_inputs(const std::vector<std::string>& args);
+// list files (@list.txt: one path per line, # comments, read no further than
+// max_list_bytes), in the order given. Throws InputError for a path that does
+// not exist, LimitError for a list file over the limit.
+std::vector<BatchInput> expand_inputs(const std::vector<std::string>& args,
+                                      std::uint64_t max_list_bytes = kDefaultMaxInputBytes);
 
 // One line of `batch --stream`: a path, or a WKT (POLYGON/MULTIPOLYGON ...) or
 // GeoJSON ({...}) geometry written inline.

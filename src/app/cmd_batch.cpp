@@ -288,7 +288,7 @@ void add_batch(CLI::App& app, Action& action) {
       if (args->compare == args->method) throw InputError("batch: --compare names the method already chosen by --method");
       // Before any file is opened, so that an early Ctrl-C also leaves none half written.
       install_sigint();
-      const std::vector<BatchInput> inputs = expand_inputs(args->inputs);
+      const std::vector<BatchInput> inputs = expand_inputs(args->inputs, bo.load.max_input_bytes);
       bo.svg = !args->no_svg;
       const fs::path dir(args->out);
       if (args->compare.empty()) return run_folder(inputs, bo, *args, dir, "").code;

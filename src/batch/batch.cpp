@@ -14,6 +14,8 @@
 #include <thread>
 
 #include "alphadecomp/html.hpp"
+#include "alphadecomp/limits.hpp"
+#include "io/io_detail.hpp"
 
 namespace alphadecomp {
 namespace fs = std::filesystem;
@@ -49,11 +51,11 @@ void add_path(const fs::path& p, std::vector<BatchInput>& out) {
   out.push_back(std::move(in));
 }
 
-void add_arg(const std::string& arg, std::vector<BatchInput>& out, int depth) {
+void add_arg(const std::string& arg, std::vector<BatchInput>& out, int depth, std::uint64_t max_list_bytes) {
   if (arg.size() > 1 && arg[0] == '@') {
     const std::string list = arg.substr(1);
-    std::ifstream in(list);
-    if (!in) throw InputError("cannot open list file", list);
+    // Read like any input, so that a list on a pipe or a device is bounded.
+    std::istringstream in(io_detail::read_file(list, max_list_bytes));
     std::string line;
     int n = 0;
     while (std::getline(in, line)) {
@@ -66,7 +68,7 @@ void add_arg(const std::string& arg, std::vector<BatchInput>& out, int depth) {
       if (p.is_relative()) p = fs::path(list).parent_path() / p;
       if (!fs::exists(p)) throw InputError("no such file: " + line, list, n);
       if (depth > 8) throw InputError("list files nest too deeply", list, n);
-      add_arg(p.string(), out, depth + 1);
+      add_arg(p.string(), out, depth + 1, max_list_bytes);
     }
     return;
   }
@@ -172,9 +174,9 @@ std::string num(double v) {
 
 }  // namespace
 
-std::vector<BatchInput> expand_inputs(const std::vector<std::string>& args) {
+std::vector<BatchInput> expand_inputs(const std::vector<std::string>& args, std::uint64_t max_list_bytes) {
   std::vector<BatchInput> out;
-  for (const std::string& a : args) add_arg(a, out, 0);
+  for (const std::string& a : args) add_arg(a, out, 0, max_list_bytes);
   make_names_unique(out);
   return out;
 }
@@ -288,7 +290,18 @@ std::size_t run_batch(const std::vector<BatchInput>& inputs, const BatchOptions&
     ready.notify_all();
   };
   std::vector<std::thread> threads;
-  for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
+  for (int t = 0; t < jobs; ++t) {
+    // Each thread reserves its stack: under a low address-space limit
+    // (ulimit -v) fewer threads than asked may start, and those do the work.
+    try {
+      threads.emplace_back(worker);
+    } catch (const std::system_error&) {
+      std::lock_guard lock(m);
+      running -= jobs - t;
+      if (threads.empty()) throw;
+      break;
+    }
+  }
 
   std::size_t delivered = 0;
   for (;;) {
