@@ -71,6 +71,8 @@ TEST(HostileMessages, OptionRangesAreShortAndInTheOptionsTerms) {
       {"--alpha-steps 2.5", "--alpha-steps: must be an integer from 0 to 10000, got 2.5"},
       {"--max-cuts 1000000000000", "--max-cuts: must be an integer from -1 to 10000, got 1000000000000"},
       {"--max-input-bytes -5", "--max-input-bytes: must be an integer >= 1, got -5"},
+      {"--max-image-pixels 99999999999999999999",
+       "--max-image-pixels: must be an integer from 1 to 9223372036854775807, got 99999999999999999999"},
   };
   for (const auto& [option, message] : cases) {
     const ShellRun r = cli("decompose " + quoted(in) + " " + option);
@@ -133,8 +135,10 @@ TEST(HostileBatchUsage, OutputFolderProblemsAreUsageErrors) {
   const fs::path file = t.write("a-file", "x");
   expect_one_line_error(cli("batch " + quoted(in)), "-o OUTDIR is required");
   expect_one_line_error(cli("batch " + quoted(in) + " -o " + quoted(file)), "the output is not a folder");
+  // Other programs on the machine may have replaced /dev/null already; this run must not.
+  const bool dev_null_was_a_device = fs::is_character_file(fs::status("/dev/null"));
   expect_one_line_error(cli("batch " + quoted(in) + " -o /dev/null"), "/dev/null: the output is not a folder");
-  EXPECT_TRUE(fs::is_character_file(fs::status("/dev/null")));
+  EXPECT_EQ(fs::is_character_file(fs::status("/dev/null")), dev_null_was_a_device);
   expect_one_line_error(cli("batch " + quoted(in) + " -o " + quoted(file / "sub")), "cannot create the output folder");
   expect_one_line_error(cli("batch " + quoted(in) + " -o /proc/alphadecomp-no-such/out"),
                         "cannot create the output folder");

@@ -166,6 +166,21 @@ TEST(LimitOptions, AlphaValuesOutsideTheirRangeAreRefusedNotOverflowed) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.message(), "alpha_max must be from 1e-09 to 1e+06 (a fraction of D), got 1e+308");
   }
+  // Numbers in messages are short ("0.05"), never "0.050000" nor DBL_MAX in full.
+  o.alpha_min = 1;
+  o.alpha_max = 0.05;
+  try {
+    alpha_samples(o);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "alpha_max 0.05 is below alpha_min 1");
+  }
+  try {
+    convolution_bridges(elbow(), -0.5);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "alpha must be a positive finite number, got -0.5");
+  }
   o.alpha_max = kMaxAlpha;
   o.alpha_min = kMinAlpha;
   o.alpha_steps = 3;

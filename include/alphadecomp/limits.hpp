@@ -73,6 +73,8 @@ inline constexpr int kMaxJobs = 256;
 // InputError "<what>: <value> is more than the <max> supported" style checks,
 // shared by the library, the CLI and the bindings.
 void check_alpha_value(double alpha, const char* what);
+// Both ends checked, and alpha_min <= alpha_max.
+void check_alpha_range(double alpha_min, double alpha_max);
 void check_sample_count(std::uint64_t samples, std::uint64_t vertices);
 void check_bridge_count(std::uint64_t bridges, std::uint64_t samples);
 

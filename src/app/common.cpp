@@ -51,9 +51,12 @@ CLI::Validator integer_in(long long lo, long long hi) {
         const char* end = text.data() + text.size();
         auto [ptr, ec] = std::from_chars(text.data(), end, v);
         const bool whole = ec == std::errc() && ptr == end;
+        // Past what a long long holds, an unbounded option has its bound after all.
+        const bool too_large = ec == std::errc::result_out_of_range && text.front() != '-';
         if (!whole || v < lo || v > hi)
-          return (bounded ? "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi)
-                          : "must be an integer >= " + std::to_string(lo)) +
+          return (bounded || too_large
+                      ? "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi)
+                      : "must be an integer >= " + std::to_string(lo)) +
                  ", got " + text;
         return "";
       },

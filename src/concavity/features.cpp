@@ -46,11 +46,7 @@ std::vector<std::vector<AlphaBridge>> bridges_at(const Shape& shape, const std::
 
 std::vector<double> alpha_samples(const FeatureOptions& options) {
   if (!options.alphas.empty()) return explicit_samples(options.alphas);
-  check_alpha_value(options.alpha_min, "alpha_min");
-  check_alpha_value(options.alpha_max, "alpha_max");
-  if (options.alpha_max < options.alpha_min)
-    throw InputError("alpha_max (" + std::to_string(options.alpha_max) + ") is below alpha_min (" +
-                     std::to_string(options.alpha_min) + ")");
+  check_alpha_range(options.alpha_min, options.alpha_max);
   if (options.alpha_steps < 0) throw InputError("alpha_steps must be >= 0, got " + std::to_string(options.alpha_steps));
   check_sample_count(static_cast<std::uint64_t>(options.alpha_steps), 0);
   if (options.alpha_steps == 0) return geometric_samples(options.alpha_min, options.alpha_max, 2);

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -35,7 +36,9 @@ bool close(Point p, Point q, double tol) { return std::fabs(p.x - q.x) <= tol &&
 
 void require_alpha(double alpha) {
   if (!(alpha > 0) || !std::isfinite(alpha)) {
-    throw InputError("alpha must be a positive finite number, got " + std::to_string(alpha));
+    std::ostringstream text;
+    text << "alpha must be a positive finite number, got " << alpha;
+    throw InputError(text.str());
   }
 }
 

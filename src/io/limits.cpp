@@ -44,6 +44,13 @@ void check_alpha_value(double alpha, const char* what) {
                      " (a fraction of D), got " + number(alpha));
 }
 
+void check_alpha_range(double alpha_min, double alpha_max) {
+  check_alpha_value(alpha_min, "alpha_min");
+  check_alpha_value(alpha_max, "alpha_max");
+  if (alpha_max < alpha_min)
+    throw InputError("alpha_max " + number(alpha_max) + " is below alpha_min " + number(alpha_min));
+}
+
 void check_sample_count(std::uint64_t samples, std::uint64_t vertices) {
   if (samples > static_cast<std::uint64_t>(kMaxAlphaSamples))
     throw InputError(std::to_string(samples) + " alpha samples are more than the " +
