@@ -254,16 +254,20 @@ double alpha_option(const py::handle& obj, const std::string& name) {
 }
 
 // alpha: one number (a single sample) or (min, max) sampled geometrically in
-// `steps` samples (None: the library's default; 0: continuous). `alphas`, when
-// given, lists the samples explicitly and overrides both.
-FeatureOptions feature_options(const py::object& alpha, const py::object& steps, const py::object& alphas,
-                               const py::object& engine) {
-  FeatureOptions o;
-  o.engine = engine_from(engine);
-  if (!steps.is_none()) o.alpha_steps = static_cast<int>(integer_option(steps, "steps", 0, kMaxAlphaSamples));
+// `steps` samples (0: continuous). `alphas`, when given, lists the samples
+// explicitly and overrides both. None leaves `base`'s value; a range or steps
+// given replace base's explicit samples.
+FeatureOptions feature_options(FeatureOptions o, const py::object& alpha, const py::object& steps,
+                               const py::object& alphas, const py::object& engine) {
+  if (!engine.is_none()) o.engine = engine_from(engine);
+  if (!steps.is_none()) {
+    o.alpha_steps = static_cast<int>(integer_option(steps, "steps", 0, kMaxAlphaSamples));
+    o.alphas.clear();
+  }
   if (!alphas.is_none()) {
     if (py::isinstance<py::str>(alphas) || !py::isinstance<py::iterable>(alphas))
       throw InputError("alphas: expected a list of numbers, got " + type_of(alphas));
+    o.alphas.clear();
     // An endless iterator is read no further than the limit.
     for (const py::handle a : alphas) {
       if (o.alphas.size() == static_cast<std::size_t>(kMaxAlphaSamples))
@@ -271,6 +275,7 @@ FeatureOptions feature_options(const py::object& alpha, const py::object& steps,
       o.alphas.push_back(alpha_option(a, "alphas"));
     }
     if (o.alphas.empty()) throw InputError("alphas: expected at least one sample");
+  } else if (alpha.is_none()) {
   } else if (!py::isinstance<py::str>(alpha) && !py::isinstance<py::sequence>(alpha)) {
     o.alphas = {alpha_option(alpha, "alpha")};
   } else {
@@ -279,6 +284,7 @@ FeatureOptions feature_options(const py::object& alpha, const py::object& steps,
     const auto range = alpha.cast<py::sequence>();
     o.alpha_min = alpha_option(range[0], "alpha");
     o.alpha_max = alpha_option(range[1], "alpha");
+    o.alphas.clear();
   }
   // Fails here, before any geometry, with the library's own message.
   alpha_samples(o);
@@ -359,19 +365,20 @@ std::vector<Feature> intolerable(const FeatureSet& fs, double tau) {
 
 // ---------------------------------------------------------------- entry points
 
+// The preset's options, then every argument that is not None over them.
 PyDecomposition run_decompose(const py::object& outer, const py::object& holes, const py::object& alpha,
                               const py::object& tau, const py::object& method, const py::object& steps,
                               const py::object& solver, const py::object& engine, const py::object& alphas,
-                              const py::object& max_cuts, const py::object& acd_measure) {
+                              const py::object& max_cuts, const py::object& acd_measure, const py::object& preset) {
   PyDecomposition d;
-  const double t = tau_option(tau);
-  d.options.method = method_from(method);
-  d.options.features = feature_options(alpha, steps, alphas, engine);
-  d.options.decompose.tau = t;
-  d.options.decompose.solver = solver_from(solver);
-  d.options.decompose.max_cuts = static_cast<int>(integer_option(max_cuts, "max_cuts", -1, kMaxCuts));
-  d.options.acd.tau = t;
-  d.options.acd.measure = acd_measure_from_name(text_option(acd_measure, "acd_measure"));
+  d.options = preset_options(parse_preset(text_option(preset, "preset")));
+  if (!method.is_none()) d.options.method = method_from(method);
+  d.options.features = feature_options(d.options.features, alpha, steps, alphas, engine);
+  if (!tau.is_none()) d.options.decompose.tau = d.options.acd.tau = tau_option(tau);
+  if (!solver.is_none()) d.options.decompose.solver = solver_from(solver);
+  if (!max_cuts.is_none())
+    d.options.decompose.max_cuts = static_cast<int>(integer_option(max_cuts, "max_cuts", -1, kMaxCuts));
+  if (!acd_measure.is_none()) d.options.acd.measure = acd_measure_from_name(text_option(acd_measure, "acd_measure"));
   d.shape = shape_from(outer, holes);
   py::gil_scoped_release unlocked;
   d.result = decompose(d.shape, d.options);
@@ -383,7 +390,7 @@ PyFeatures run_features(const py::object& outer, const py::object& holes, const 
                         const py::object& alphas) {
   PyFeatures f;
   f.tau = tau_option(tau);
-  f.options = feature_options(alpha, steps, alphas, engine);
+  f.options = feature_options(FeatureOptions{}, alpha, steps, alphas, engine);
   f.shape = shape_from(outer, holes);
   py::gil_scoped_release unlocked;
   f.features = features(f.shape, f.options);
@@ -544,6 +551,8 @@ void bind_results(py::module_& m) {
         return d.options.method == Method::Acd ? "acd" : "alpha";
       })
       .def_property_readonly("tau", [](const PyDecomposition& d) { return method_tau(d.options); })
+      .def_property_readonly("preset", [](const PyDecomposition& d) { return to_string(d.options.preset); },
+                             "the preset the options started from: 'paper' or 'natural'")
       .def("json", [](const PyDecomposition& d, const py::object& input, const py::object& indent,
                       const py::object& timing) {
             return decomposition_json(text_option(input, "input"), d.shape, d.result.features, d.options, d.result.decomposition,
@@ -624,13 +633,17 @@ void bind_functions(py::module_& m) {
         py::arg("outer"), py::arg("holes") = no_holes,
         "Snap to the grid, repair, orient (outer CCW, holes CW) and put every ring in canonical order.");
 
-  m.def("decompose", &run_decompose, py::arg("outer"), py::arg("holes") = no_holes,
-        py::arg("alpha") = py::make_tuple(0.05, 1.0), py::arg("tau") = 0.05, py::arg("method") = "alpha",
-        py::arg("steps") = py::none(), py::arg("solver") = "dp", py::arg("engine") = "medial",
-        py::arg("alphas") = py::none(), py::arg("max_cuts") = -1, py::arg("acd_measure") = "sl",
+  m.def("decompose", &run_decompose, py::arg("outer"), py::arg("holes") = no_holes, py::arg("alpha") = py::none(),
+        py::arg("tau") = py::none(), py::arg("method") = py::none(), py::arg("steps") = py::none(),
+        py::arg("solver") = py::none(), py::arg("engine") = py::none(), py::arg("alphas") = py::none(),
+        py::arg("max_cuts") = py::none(), py::arg("acd_measure") = py::none(),
+        py::arg("preset") = to_string(kDefaultPreset),
         "The alpha-decomposition (method='alpha') or the ACD baseline (method='acd') of a polygon.\n\n"
+        "preset: 'paper' (the paper's parameters) or 'natural' (cuts closer to people's); every other\n"
+        "argument left at None takes the preset's value (paper: alpha (0.05, 1) in 8 steps, tau 0.05,\n"
+        "solver 'dp', engine 'medial', max_cuts -1, acd_measure 'sl').\n"
         "outer: N x 2 array (or a Shape from normalize()); holes: list of N x 2 arrays.\n"
-        "alpha: (min, max) sampled geometrically in `steps` samples (None: 8, 0: continuous), or one number;\n"
+        "alpha: (min, max) sampled geometrically in `steps` samples (0: continuous), or one number;\n"
         "alphas: explicit samples, overriding alpha. tau: concavity tolerance, a fraction of D.\n"
         "solver: 'dp' (Eqs. 4-5) or 'exact' (GLPK). engine: 'medial' or 'convolution'.\n"
         "max_cuts: knapsack capacity, -1 = automatic.\n"

@@ -54,4 +54,8 @@ std::string url_path(const std::string& path);
 // JSON. (Those characters only occur inside JSON strings.)
 std::string script_json(const std::string& json);
 
+// The start of every page of the project: doctype, head with the galleries'
+// style sheet plus `extra_css`, and the title (plain text) as <h1>.
+std::string html_page_head(const std::string& title, const std::string& extra_css = "");
+
 }  // namespace alphadecomp

@@ -2,6 +2,7 @@
 
 #include "alphadecomp/explore.hpp"
 #include "alphadecomp/limits.hpp"
+#include "app/acd_options.hpp"
 #include "app/cli.hpp"
 
 namespace alphadecomp::cli {
@@ -10,15 +11,16 @@ void add_explore(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("explore", "Write one self-contained HTML page to explore the decomposition space");
   struct Args {
     InputArgs input;
-    AlphaArgs alpha;
+    MethodArgs method;
     ExploreOptions explore;
     std::string solver = "dp";
     std::string out = "-";
   };
   auto args = std::make_shared<Args>();
   add_input(*cmd, args->input);
-  add_alpha(*cmd, args->alpha);
-  add_tau(*cmd, args->explore.decompose.tau, "Where the tau slider starts, as a fraction of D");
+  add_preset(*cmd, args->method.preset);
+  add_alpha(*cmd, args->method.alpha);
+  add_tau(*cmd, args->method.cuts.tau, "Where the tau slider starts, as a fraction of D");
   cmd->add_option("--tau-min", args->explore.tau_min, "Smallest tau stop, as a fraction of D")
       ->check(number_in(0, std::numeric_limits<double>::infinity(), false))
       ->capture_default_str();
@@ -29,15 +31,19 @@ void add_explore(CLI::App& app, Action& action) {
       ->check(integer_in(2, kMaxExploreStops))
       ->capture_default_str();
   cmd->add_option("--solver", args->solver, "dp or exact")->check(CLI::IsMember({"dp", "exact"}))->capture_default_str();
-  add_max_cuts(*cmd, args->explore.decompose.max_cuts);
+  add_max_cuts(*cmd, args->method.cuts.max_cuts);
   cmd->add_option("-o,--output", args->out, "HTML output file, - for stdout")->capture_default_str();
-  cmd->callback([&action, args] {
-    action = [args] {
+  cmd->callback([&action, args, cmd] {
+    action = [args, cmd] {
       check_outputs({args->out}, args->input.path);
       const LoadedShape s = load_shape(args->input);
+      MethodArgs m = args->method;
+      m.cuts.solver = args->solver == "exact" ? Solver::Exact : Solver::DynamicProgram;
+      const Options resolved = resolve_options(*cmd, m);
       ExploreOptions o = args->explore;
-      o.features = feature_options(args->alpha);
-      o.decompose.solver = args->solver == "exact" ? Solver::Exact : Solver::DynamicProgram;
+      o.features = resolved.features;
+      o.decompose = resolved.decompose;
+      o.preset = resolved.preset;
       if (o.title.empty()) o.title = std::filesystem::path(args->input.path).stem().string();
       write_all({{args->out, explore_page(s.shape, o)}});
       return 0;

@@ -84,6 +84,10 @@ SampledBridges sample_bridges(const Shape& shape, const FeatureOptions& options)
   // Before the bridges of every sample are computed and kept.
   const std::size_t vertices = shape.polygon.vertex_count();
   check_sample_count(out.alphas.size(), vertices);
+  if (options.engine == Engine::Medial && !continuous(options)) {
+    out.bridges = medial_bridges(shape, out.alphas);
+    return out;
+  }
   MedialAxisPtr axis;
   if (options.engine == Engine::Medial || continuous(options)) axis = medial_axis(shape);
   if (continuous(options)) {
