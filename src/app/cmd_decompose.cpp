@@ -27,6 +27,7 @@ void add_decompose(CLI::App& app, Action& action) {
   cmd->add_flag("--check", args->check, "Run the invariant checker on the result; exit 1 if it fails");
   cmd->callback([&action, args, cmd] {
     action = [args, cmd] {
+      check_outputs({args->out, args->svg}, args->input.path);
       const LoadedShape s = load_shape(args->input);
       const Options o = resolve_options(*cmd, args->method);
       // Each piece is its own shape, with its own D.
@@ -49,8 +50,7 @@ void add_decompose(CLI::App& app, Action& action) {
       timing.total = ms_since_start();
       const std::string json = decomposition_json(args->input.path, pieces, o, timing, s.left_out, ro);
       const std::string svg = args->svg.empty() ? "" : decomposition_svg(pieces, o.decompose.tau);
-      write_output(args->out, json);
-      if (!svg.empty()) write_output(args->svg, svg);
+      write_all({{args->out, json}, {args->svg, svg}});
       return 0;
     };
   });

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <iostream>
+#include <limits>
 
 #include "alphadecomp/eval.hpp"
 #include "app/acd_options.hpp"
@@ -45,17 +46,18 @@ void add_eval(CLI::App& app, Action& action) {
   cmd->add_option("--human-max-pairs", args->human_max_pairs,
                   "Human baseline: every annotator pair up to this many per shape, else this many seeded random "
                   "pairs, as gt_eval draws them (0 = always every pair)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(integer_in(0, std::numeric_limits<int>::max()))
       ->capture_default_str();
   cmd->add_option("-o,--output", args->out, "JSON report (gt_eval's layout), - for stdout")->required();
   cmd->add_option("--html", args->html, "Gallery: every scored shape sorted by RI, worst first");
   cmd->add_option("--sort", args->sort, "Method whose RI sorts the gallery (default: the last alpha-decomposition preset)");
   cmd->add_option("--parts", args->parts,
                   "Also write each decomposition to DIR/<method>/<shape>.json (gt_eval reads these as candidates)");
-  cmd->add_option("-j,--jobs", args->jobs, "Threads")->check(CLI::Range(1, 1024))->capture_default_str();
+  add_jobs(*cmd, args->jobs, 1, "Threads");
   cmd->add_flag("--no-timing", args->no_timing, "Leave out the elapsed time");
   cmd->callback([&action, args, cmd] {
     action = [args, cmd]() -> int {
+      check_outputs({args->out, args->html}, "");
       EvalOptions eo;
       eo.methods.clear();
       for (const std::string& m : args->methods) {
@@ -88,8 +90,7 @@ void add_eval(CLI::App& app, Action& action) {
       const EvalReport r = evaluate_dataset(args->dataset, eo);
       // Check the sort key before anything is written.
       const std::string page = args->html.empty() ? "" : eval_html(r, args->sort);
-      write_output(args->out, eval_json(r, !args->no_timing));
-      if (!args->html.empty()) write_output(args->html, page);
+      write_all({{args->out, eval_json(r, !args->no_timing)}, {args->html, page}});
       for (const MethodReport& m : r.methods)
         for (const auto& [kind, v] : m.skipped)
           for (const std::string& s : v) std::cerr << "eval: [" << m.label << "] skipped " << kind << ": " << s << "\n";

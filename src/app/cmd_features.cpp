@@ -17,14 +17,13 @@ void add_features(CLI::App& app, Action& action) {
   auto args = std::make_shared<Args>();
   add_input(*cmd, args->input);
   add_alpha(*cmd, args->alpha);
-  cmd->add_option("--tau", args->tau, "Concavity tolerance, as a fraction of D (marks intolerable minima)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  add_tau(*cmd, args->tau, "Concavity tolerance, as a fraction of D (marks intolerable minima)");
   cmd->add_option("-o,--output", args->out, "JSON output file, - for stdout")->capture_default_str();
   cmd->add_option("--svg", args->svg, "Draw the pocket minima (like the paper's Fig. 2)");
   cmd->add_option("--plot", args->plot, "Draw the persistence barcode");
   cmd->callback([&action, args] {
     action = [args] {
+      check_outputs({args->out, args->svg, args->plot}, args->input.path);
       const LoadedShape s = load_shape(args->input);
       const FeatureOptions fo = feature_options(args->alpha);
       std::vector<FeatureSet> fs;
@@ -36,9 +35,7 @@ void add_features(CLI::App& app, Action& action) {
       for (std::size_t k = 1; k < fs.size(); ++k)
         all.features.insert(all.features.end(), fs[k].features.begin(), fs[k].features.end());
       const std::string plot = args->plot.empty() ? "" : persistence_svg(all, args->tau);
-      write_output(args->out, json);
-      if (!svg.empty()) write_output(args->svg, svg);
-      if (!plot.empty()) write_output(args->plot, plot);
+      write_all({{args->out, json}, {args->svg, svg}, {args->plot, plot}});
       return 0;
     };
   });

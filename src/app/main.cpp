@@ -4,10 +4,33 @@
 
 #include <cstring>
 #include <iostream>
+#include <string>
 #include <utility>
 
 #include "alphadecomp/errors.hpp"
 #include "app/cli.hpp"
+
+namespace {
+
+// Messages are one line: control characters (a newline in a file name) are
+// written as \xNN; other bytes, UTF-8 included, as they are.
+std::string one_line(const std::string& text) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace alphadecomp;
@@ -22,6 +45,10 @@ int main(int argc, char** argv) {
   CLI::App app{"alphadecomp: alpha-decomposition of 2D shapes into natural parts (Lu et al. 2012)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "alphadecomp 0.1.0");
+  // Usage errors read like every other error: one line, then the hint.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "alphadecomp: " + one_line(e.what()) + "\nRun with --help for more information.\n";
+  });
   cli::Action action;
   using Registration = void (*)(CLI::App&, cli::Action&);
   static constexpr std::pair<const char*, Registration> kSubcommands[] = {
@@ -50,17 +77,15 @@ int main(int argc, char** argv) {
   }
   try {
     return action ? action() : 2;
-  } catch (const InputError& e) {
-    std::cerr << "alphadecomp: " << e.what() << "\n";
-    return 2;
-  } catch (const GeometryError& e) {
-    std::cerr << "alphadecomp: " << e.what() << "\n";
+  } catch (const Error& e) {
+    // InputError, GeometryError and LimitError: the input or the options.
+    std::cerr << "alphadecomp: " << one_line(e.what()) << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "alphadecomp: out of memory\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "alphadecomp: internal error: " << e.what() << "\n";
+    std::cerr << "alphadecomp: internal error: " << one_line(e.what()) << "\n";
     return 1;
   }
 }

@@ -64,11 +64,11 @@ class JsonOut {
     out_ += "null";
     return *this;
   }
-  // A string, escaped by nlohmann itself (same escapes, same error on
-  // invalid UTF-8).
+  // A string, escaped by nlohmann itself (same escapes). Bytes that are not
+  // UTF-8 (file names are bytes from the file system) become U+FFFD.
   JsonOut& string(const std::string& s) {
     before_value();
-    out_ += nlohmann::json(s).dump();
+    out_ += nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     return *this;
   }
   // A string known to need no escaping.

@@ -32,32 +32,28 @@ constexpr NamedFormat kNames[] = {
     {"json", Format::ShapeJson},   {"shapejson", Format::ShapeJson}, {"image", Format::Image},
 };
 
-std::string read_whole_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError("is a directory, not a file", path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(std::string("cannot open: ") + std::strerror(errno), path);
-  return io_detail::slurp(in, path);
-}
-
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-PolygonSet load_image(const std::string& path, const std::string& name, bool invert, LoadReport& report) {
+PolygonSet load_image(const std::string& path, const std::string& name, const LoadOptions& options,
+                      LoadReport& report) {
   const auto t0 = std::chrono::steady_clock::now();
-  Image image;
-  if (path != "-") {
-    image = read_image(path, invert);
-  } else {
-    const std::string bytes = io_detail::slurp(std::cin, name);
-    image = decode_image(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), name, invert);
-  }
+  const Image image = read_image(path, options);
   report.read_ms = ms_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
-  PolygonSet out{trace(image, report.components_left_out, report.pixels_left_out)};
-  report.trace_ms = ms_since(t1);
-  return out;
+  // The tracer does not know the file.
+  try {
+    PolygonSet out{trace(image, report.components_left_out, report.pixels_left_out, options.max_vertices)};
+    report.trace_ms = ms_since(t1);
+    return out;
+  } catch (const InputError& e) {
+    if (!e.file().empty()) throw;
+    throw InputError(e.message(), name, e.line(), e.vertex());
+  } catch (const LimitError& e) {
+    if (!e.file().empty()) throw;
+    throw LimitError(e.message(), e.limit(), e.bound(), name);
+  }
 }
 
 PolygonSet load_text(std::string_view text, Format format, bool sniff_json, const std::string& name) {
@@ -114,8 +110,7 @@ namespace {
 void enforce_vertex_limit(const PolygonSet& polygons, std::size_t limit, const std::string& name) {
   std::size_t n = 0;
   for (const Polygon& p : polygons) n += p.vertex_count();
-  if (n > limit)
-    throw InputError("too many vertices: " + std::to_string(n) + " > " + std::to_string(limit), name);
+  check_vertex_count(n, limit, name);
 }
 
 PolygonSet load_unchecked(const std::string& path, const LoadOptions& options, LoadReport& report) {
@@ -127,9 +122,10 @@ PolygonSet load_unchecked(const std::string& path, const LoadOptions& options, L
     if (from_stdin) throw InputError("reading stdin needs an explicit format", name);
     format = format_from_path(path);
   }
-  if (format == Format::Image) return load_image(path, name, options.invert, report);
+  if (format == Format::Image) return load_image(path, name, options, report);
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string text = from_stdin ? io_detail::slurp(std::cin, name) : read_whole_file(path);
+  const std::string text = from_stdin ? io_detail::slurp(std::cin, name, options.max_input_bytes)
+                                      : io_detail::read_file(path, options.max_input_bytes);
   PolygonSet out = load_text(text, format, sniff_json, name);
   report.read_ms = ms_since(t0);
   return out;

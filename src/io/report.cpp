@@ -1,6 +1,7 @@
 #include "alphadecomp/report.hpp"
 
 #include "alphadecomp/alphadecomp.hpp"
+#include "alphadecomp/limits.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -31,6 +32,15 @@ void polygon(JsonOut& w, const Polygon& p) {
   w.end_array().key("outer");
   ring(w, p.outer);
   w.end_object();
+}
+
+// Every report's writer: an indent of thousands of spaces a level only makes
+// a report larger (nlohmann's own serializer read past its buffer above 1024).
+JsonOut writer(const ReportOptions& options) {
+  if (options.indent < -1 || options.indent > kMaxJsonIndent)
+    throw InputError("indent must be from -1 (one line) to " + std::to_string(kMaxJsonIndent) + ", got " +
+                     std::to_string(options.indent));
+  return JsonOut(options.indent);
 }
 
 std::string finish(JsonOut& w) { return w.take_line(); }
@@ -95,7 +105,7 @@ void alpha_params(JsonOut& w, const FeatureSet& features, const FeatureOptions& 
 std::string info_json(const std::string& input, const Shape& shape, std::size_t input_vertices,
                       std::size_t polygons_in_file, const ReportOptions& options) {
   const Polygon& p = shape.polygon;
-  JsonOut w(options.indent);
+  JsonOut w = writer(options);
   w.begin_object()
       .key("area")
       .value(area(p))
@@ -126,7 +136,7 @@ std::string info_json(const std::string& input, const Shape& shape, std::size_t 
 
 std::string bridges_json(const Shape& shape, double alpha, Engine engine, const std::vector<AlphaBridge>& bridges,
                          const ReportOptions& options) {
-  JsonOut w(options.indent);
+  JsonOut w = writer(options);
   w.begin_object().key("alpha").value(alpha).key("bridges").begin_array();
   for (const AlphaBridge& b : bridges) {
     w.begin_object().key("a");
@@ -163,7 +173,7 @@ std::string bridges_json(const Shape& shape, double alpha, Engine engine, const 
 
 std::string features_json(const std::string& input, const Shape& shape, const FeatureSet& features,
                           const FeatureOptions& feature_options, double tau, const ReportOptions& options) {
-  JsonOut w(options.indent);
+  JsonOut w = writer(options);
   w.begin_object();
   shape_members(w, input, shape);
   w.key("params").begin_object();
@@ -178,7 +188,7 @@ namespace {
 std::string decomposition_text(const std::string& input, const Shape& shape, const FeatureSet& features,
                                const std::function<void(JsonOut&)>& params, double tau, const Decomposition& d,
                                const Timings& timing, const ReportOptions& options) {
-  JsonOut w(options.indent);
+  JsonOut w = writer(options);
   // About 70 bytes a coordinate pair and 400 a pocket minimum, indented.
   w.reserve(70 * (shape.polygon.vertex_count() + 2 * d.cuts.size()) + 400 * features.features.size() + 4096);
   w.begin_object().key("components").begin_array();
@@ -483,7 +493,8 @@ std::string decomposition_json(const std::string& input, const std::vector<Piece
 }
 
 std::string error_json(const std::string& input, const std::string& message) {
-  return json{{"input", input}, {"error", message}}.dump() + "\n";
+  // Names of inputs are bytes from the file system, not always UTF-8.
+  return json{{"input", input}, {"error", message}}.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace alphadecomp

@@ -53,6 +53,7 @@
 #include <vector>
 
 #include "alphadecomp/errors.hpp"
+#include "alphadecomp/limits.hpp"
 #include "medial/axis.hpp"
 #include "medial/circle_events.hpp"
 #include "medial/interval_index.hpp"
@@ -69,6 +70,10 @@ using Diagram = bp::voronoi_diagram<double>;
 
 // Thrown inside this file when the reduced diagram cannot vouch for a bridge.
 struct Unsure {};
+// A limit of limits.hpp was reached: the full diagram would reach it too.
+struct Refused {
+  InputError error;
+};
 
 
 std::int64_t turn(const IPoint& a, const IPoint& b, const IPoint& c) {
@@ -406,7 +411,16 @@ class Proxy {
 
     std::vector<std::vector<AlphaBridge>> out;
     out.reserve(alphas_.size());
-    for (double a : alphas_) out.push_back(bridges_at(a));
+    std::uint64_t kept = 0;
+    for (double a : alphas_) {
+      out.push_back(bridges_at(a));
+      kept += out.back().size();
+      try {
+        check_bridge_count(kept, alphas_.size());
+      } catch (const InputError& e) {
+        throw Refused{e};
+      }
+    }
     return out;
   }
 
@@ -794,6 +808,8 @@ std::optional<std::vector<std::vector<AlphaBridge>>> proxy_bridges(const Shape& 
     return Proxy(shape, alphas, max_share).run();
   } catch (const Unsure&) {
     return std::nullopt;
+  } catch (const Refused& r) {
+    throw r.error;
   } catch (const std::exception&) {
     // The full diagram reports the error, if it is one.
     return std::nullopt;
