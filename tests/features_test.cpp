@@ -222,10 +222,11 @@ TEST(Features, CombSlotsDieIntoTheDeepestSlot) {
   EXPECT_EQ(check_hierarchy(s, h), "");
   const auto& fs = h.features;
   ASSERT_EQ(fs.features.size(), 3u);
-  // Equal depths inside a slot: the lower vertex index is the minimum.
+  // Equal depths inside a slot, feet symmetric on its bridge: the corner
+  // farther from P's centroid (6.85, 4.38) is the minimum.
   EXPECT_EQ(fs.features[0].vertex, (VertexRef{0, 8}));
   EXPECT_EQ(fs.features[1].vertex, (VertexRef{0, 4}));
-  EXPECT_EQ(fs.features[2].vertex, (VertexRef{0, 12}));
+  EXPECT_EQ(fs.features[2].vertex, (VertexRef{0, 13}));
   EXPECT_NEAR(fs.features[0].concavity * s.diameter, 8, 1e-12);
   EXPECT_NEAR(fs.features[1].concavity * s.diameter, 6, 1e-12);
   EXPECT_NEAR(fs.features[2].concavity * s.diameter, 4, 1e-12);
@@ -269,7 +270,7 @@ TEST(Features, PocketContainedInNothingDiesWithoutParent) {
   const auto& fs = h.features;
   ASSERT_EQ(fs.features.size(), 3u);
   EXPECT_TRUE(feature_at(fs, {0, 8})->survives());
-  for (VertexRef v : {VertexRef{0, 4}, VertexRef{0, 12}}) {
+  for (VertexRef v : {VertexRef{0, 4}, VertexRef{0, 13}}) {
     const Feature* f = feature_at(fs, v);
     ASSERT_NE(f, nullptr);
     EXPECT_EQ(f->alpha_death, 0.5);
@@ -305,6 +306,38 @@ TEST(Features, EquationTwoByHand) {
   const auto alone = pocket_hierarchy(s, {0.3}, {{vertex_bridge(s, 3, 9)}});
   EXPECT_NEAR(alone.pockets[0][0].concavity * s.diameter, 9.0, 1e-12);
   EXPECT_EQ(alone.pockets[0][0].minimum, (VertexRef{0, 6}));
+}
+
+// A bay under the slanted bridge (16,10)-(4,7) with a flat-bottomed notch in
+// its floor: the notch's corners (12,1) and (10,1) are both 3 below the notch
+// bridge (12,4)-(10,4). Eq. 2 continues from each tied corner's foot; the bay
+// takes the longer path, through (12,4), 60 / sqrt(153) from its bridge. The
+// mirror image numbers the corners the other way round and must give the same
+// concavity at the mirrored corner.
+TEST(Features, TiedMinimaContinueByTheLongerPath) {
+  const Ring bay{{0, 0}, {20, 0}, {20, 10}, {16, 10}, {16, 4}, {12, 4},
+                 {12, 1}, {10, 1}, {10, 4}, {4, 4},  {4, 7},  {0, 7}};
+  const Ring mirrored{{0, 0}, {20, 0}, {20, 7}, {16, 7}, {16, 4}, {10, 4},
+                      {10, 1}, {8, 1}, {8, 4},  {4, 4},  {4, 10}, {0, 10}};
+  struct Case {
+    const Ring* ring;
+    Point deepest;
+  };
+  for (const Case& c : {Case{&bay, {12, 1}}, Case{&mirrored, {8, 1}}}) {
+    const Shape s = make_shape(*c.ring);
+    const double expect = (3 + 60 / std::sqrt(153.0)) / s.diameter;
+    const auto within = pocket_hierarchy(s, {0.3}, {{vertex_bridge(s, 3, 10), vertex_bridge(s, 5, 8)}});
+    const auto across = pocket_hierarchy(s, {0.1, 0.3}, {{vertex_bridge(s, 5, 8)}, {vertex_bridge(s, 3, 10)}});
+    for (const auto* h : {&within, &across}) {
+      EXPECT_EQ(check_hierarchy(s, *h), "");
+      ASSERT_EQ(h->features.features.size(), 1u);
+      const Feature& f = h->features.features[0];
+      EXPECT_EQ(f.point, c.deepest);
+      EXPECT_NEAR(f.concavity, expect, 1e-12);
+      EXPECT_TRUE(f.survives());
+      EXPECT_EQ(f.alpha_birth, h->features.alphas[0]);  // the notch already chose the corner the bay continues
+    }
+  }
 }
 
 TEST(Features, MinimumIsRestrictedToReflexVertices) {

@@ -119,6 +119,25 @@ TEST(Geometry, CrossingEdgesFindsTouchAndCross) {
   EXPECT_TRUE(crossing_edges(q).empty());
 }
 
+// The elbow of three unit squares has its centroid at (5/6, 5/6); a hole
+// subtracts, and neither orientation nor the starting vertex matters.
+TEST(Geometry, AreaCentroidOfElbowAndHole) {
+  Polygon elbow;
+  elbow.outer = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+  const Point c = area_centroid(elbow);
+  EXPECT_NEAR(c.x, 5.0 / 6, 1e-15);
+  EXPECT_NEAR(c.y, 5.0 / 6, 1e-15);
+  std::reverse(elbow.outer.begin(), elbow.outer.end());
+  std::rotate(elbow.outer.begin(), elbow.outer.begin() + 2, elbow.outer.end());
+  EXPECT_NEAR(area_centroid(elbow).x, 5.0 / 6, 1e-15);
+  // A 4 x 4 square without the unit square [2, 3]^2: (16 * 2 - 1 * 2.5) / 15 in x and y.
+  Polygon holed;
+  holed.outer = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  holed.holes = {{{2, 2}, {2, 3}, {3, 3}, {3, 2}}};
+  EXPECT_NEAR(area_centroid(holed).x, 29.5 / 15, 1e-12);
+  EXPECT_NEAR(area_centroid(holed).y, 29.5 / 15, 1e-12);
+}
+
 TEST(Geometry, PredicatesAndReflexVertices) {
   Polygon elbow;
   elbow.outer = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};

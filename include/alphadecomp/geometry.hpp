@@ -72,6 +72,10 @@ double diameter(const Polygon& p);
 double signed_area(const Ring& r);
 // Area of P: |outer| - sum |holes|.
 double area(const Polygon& p);
+// The centroid of P's area (holes subtract); a reference point that every
+// isometry carries along with P, for tie-breaks that must not depend on
+// orientation or vertex numbering.
+Point area_centroid(const Polygon& p);
 bool is_ccw(const Ring& r);
 // Rotate so the ring starts at its lexicographically smallest (x, then y) vertex.
 void canonical_start(Ring& r);

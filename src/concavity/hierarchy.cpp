@@ -220,18 +220,34 @@ void link_across(std::vector<PocketNode>& previous, const std::vector<PocketNode
   }
 }
 
-// What Eq. 2 needs of a child: its bridge, minimum and concavity.
+// Candidates for a pocket minimum whose depths differ by less than this
+// fraction of D are equally deep. Exact ties are common on pixel outlines (the
+// two corners of a flat notch bottom facing an axis-parallel bridge), and a
+// mirrored shape computes the same depths with its bridges' ends swapped, which
+// moves them by a few ulps; 1e-9 D is far above that and far below any real
+// difference of depth.
+constexpr double kTieFraction = 1e-9;
+
+// A pocket's deepest vertices: every Eq. 1 / Eq. 2 candidate within the tie
+// tolerance of the largest value.
+struct Deepest {
+  double value = -1;
+  std::vector<VertexRef> vertices;  // ascending, no duplicates
+};
+
+// What Eq. 2 needs of a child: its bridge, deepest vertices and concavity.
 struct Child {
   const PocketNode* node;
+  const std::vector<VertexRef>* deepest;
   double concavity;  // absolute
 };
 
-// Eq. 2's dist(b', b): from the point of the child's bridge nearest the
-// child's minimum to the parent's bridge, so that the sum follows the path
-// minimum -> b' -> b.
-double bridge_step(const Shape& shape, const PocketNode& child, const PocketNode& parent) {
-  const Point m = shape.polygon.boundary(child.minimum.boundary)[child.minimum.index];
-  const Point q = closest_point_on_segment(m, child.bridge.a, child.bridge.b);
+// Eq. 2's dist(b', b) for the child's deepest vertex m: from the point of b'
+// nearest m to the parent's bridge, so that the sum follows the path
+// m -> b' -> b.
+double bridge_step(const Shape& shape, const PocketNode& child, VertexRef m, const PocketNode& parent) {
+  const Point p = shape.polygon.boundary(m.boundary)[m.index];
+  const Point q = closest_point_on_segment(p, child.bridge.a, child.bridge.b);
   return distance_to_segment(q, parent.bridge.a, parent.bridge.b);
 }
 
@@ -256,26 +272,38 @@ std::vector<std::pair<double, double>> covered_intervals(const PocketNode& paren
   return merged;
 }
 
-struct Best {
-  double value = -1;
-  VertexRef vertex;
-  void offer(double v, VertexRef r) {
-    if (v > value || (v == value && r < vertex)) {
-      value = v;
-      vertex = r;
-    }
+// All offered (depth, vertex) pairs; deepest() keeps those tied with the largest.
+class Candidates {
+ public:
+  void offer(double v, VertexRef r) { all_.emplace_back(v, r); }
+  [[nodiscard]] bool empty() const { return all_.empty(); }
+  [[nodiscard]] Deepest deepest(double tie) const {
+    Deepest d;
+    for (const auto& c : all_) d.value = std::max(d.value, c.first);
+    for (const auto& c : all_)
+      if (c.first >= d.value - tie) d.vertices.push_back(c.second);
+    std::sort(d.vertices.begin(), d.vertices.end());
+    d.vertices.erase(std::unique(d.vertices.begin(), d.vertices.end()), d.vertices.end());
+    return d;
   }
+
+ private:
+  std::vector<std::pair<double, VertexRef>> all_;
 };
 
 // Eq. 1 over the vertices outside every child (reflex ones; any vertex when
-// none is reflex and there is no child), Eq. 2 over the children.
-double evaluate(const Shape& shape, PocketNode& node, const std::vector<Child>& children) {
+// none is reflex and there is no child), Eq. 2 over the children. A child with
+// several deepest vertices offers each with its own dist(b', b): which of them
+// is the minimum must not depend on the ring's orientation or numbering, so
+// the parent takes the largest (the minimum itself is chosen later,
+// resolve_minima()).
+Deepest evaluate(const Shape& shape, const PocketNode& node, const std::vector<Child>& children) {
   const int k = node.bridge.pocket.boundary;
   const Ring& ring = shape.polygon.boundary(k);
   const int n = static_cast<int>(ring.size());
   const auto covered = covered_intervals(node, children, n);
-  Best reflex;
-  Best any;
+  Candidates reflex;
+  Candidates any;
   std::size_t c = 0;
   for_each_pocket_vertex(node, n, [&](double off, int i, bool strict) {
     if (!strict) return;
@@ -285,26 +313,85 @@ double evaluate(const Shape& shape, PocketNode& node, const std::vector<Child>& 
     any.offer(d, VertexRef{k, i});
     if (is_reflex_vertex(ring, i)) reflex.offer(d, VertexRef{k, i});
   });
-  Best best = reflex;
-  for (const Child& ch : children) best.offer(ch.concavity + bridge_step(shape, *ch.node, node), ch.node->minimum);
-  if (best.value < 0) best = any;
-  if (best.value < 0) throw GeometryError("pocket without a vertex", k, static_cast<int>(node.start));
-  node.minimum = best.vertex;
-  return best.value;
+  for (const Child& ch : children)
+    for (VertexRef m : *ch.deepest) reflex.offer(ch.concavity + bridge_step(shape, *ch.node, m, node), m);
+  const double tie = kTieFraction * shape.diameter;
+  if (!reflex.empty()) return reflex.deepest(tie);
+  if (!any.empty()) return any.deepest(tie);
+  throw GeometryError("pocket without a vertex", k, static_cast<int>(node.start));
 }
 
-// Fills minimum and absolute concavity of every node, children first.
-std::vector<double> evaluate_sample(const Shape& shape, std::vector<PocketNode>& nodes, const std::vector<int>& order,
-                                    const std::vector<PocketNode>& previous, const std::vector<double>& previous_conc) {
+// One sample's pockets evaluated: absolute concavity and deepest vertices per node.
+struct Evaluated {
+  std::vector<double> concavity;
+  std::vector<std::vector<VertexRef>> deepest;
+};
+
+// Fills concavity and deepest vertices of every node, children first.
+Evaluated evaluate_sample(const Shape& shape, const std::vector<PocketNode>& nodes, const std::vector<int>& order,
+                          const std::vector<PocketNode>& previous, const Evaluated& before) {
   std::vector<std::vector<Child>> children(nodes.size());
-  std::vector<double> conc(nodes.size(), 0.0);
+  Evaluated out;
+  out.concavity.assign(nodes.size(), 0.0);
+  out.deepest.resize(nodes.size());
   for (std::size_t j = 0; j < previous.size(); ++j)
-    if (previous[j].next >= 0) children[previous[j].next].push_back({&previous[j], previous_conc[j]});
+    if (previous[j].next >= 0)
+      children[previous[j].next].push_back({&previous[j], &before.deepest[j], before.concavity[j]});
   for (int x : order) {
-    conc[x] = evaluate(shape, nodes[x], children[x]);
-    if (nodes[x].parent >= 0) children[nodes[x].parent].push_back({&nodes[x], conc[x]});
+    Deepest d = evaluate(shape, nodes[x], children[x]);
+    out.concavity[x] = d.value;
+    out.deepest[x] = std::move(d.vertices);
+    if (nodes[x].parent >= 0) children[nodes[x].parent].push_back({&nodes[x], &out.deepest[x], out.concavity[x]});
   }
-  return conc;
+  return out;
+}
+
+// Keeps the vertices whose key is within `tie` of the smallest.
+template <class Key>
+void keep_least(std::vector<VertexRef>& vs, double tie, Key key) {
+  double least = kInf;
+  for (VertexRef v : vs) least = std::min(least, key(v));
+  std::erase_if(vs, [&](VertexRef v) { return key(v) > least + tie; });
+}
+
+// The minimum of a pocket with several deepest vertices, chosen so that it
+// does not depend on orientation or numbering: the one its containers chose
+// (the next sample's first, the sample's own parent second), so that a
+// minimum is not born from a tie and then lost to its twin; otherwise the one
+// whose foot on the bridge is nearest the bridge's midpoint, then the one
+// farthest from P's centroid (both invariant under every isometry; the
+// centroid rather than the enclosing circle's centre, which often lies on an
+// axis of symmetry of a pixel notch); only a symmetric shape leaves the lower
+// VertexRef to decide.
+VertexRef choose_minimum(const Shape& shape, const PocketNode& node, std::vector<VertexRef> deepest,
+                         const VertexRef* from_next, const VertexRef* from_parent, const Point& centroid) {
+  if (deepest.size() == 1) return deepest.front();
+  for (const VertexRef* v : {from_next, from_parent})
+    if (v && std::binary_search(deepest.begin(), deepest.end(), *v)) return *v;
+  const Point a = node.bridge.a;
+  const Point b = node.bridge.b;
+  const Point mid{(a.x + b.x) / 2, (a.y + b.y) / 2};
+  const auto point = [&](VertexRef v) { return shape.polygon.boundary(v.boundary)[v.index]; };
+  const double tie = kTieFraction * shape.diameter;
+  keep_least(deepest, tie, [&](VertexRef v) { return distance(closest_point_on_segment(point(v), a, b), mid); });
+  keep_least(deepest, tie, [&](VertexRef v) { return -distance(point(v), centroid); });
+  return deepest.front();
+}
+
+// Sets every node's minimum, from the last sample down and, within a sample,
+// from the longest pocket down, so that a node's containers are decided first.
+void resolve_minima(const Shape& shape, std::vector<std::vector<PocketNode>>& pockets,
+                    const std::vector<std::vector<int>>& orders, const std::vector<Evaluated>& evaluated) {
+  const Point centroid = area_centroid(shape.polygon);
+  for (std::size_t i = pockets.size(); i-- > 0;) {
+    std::vector<PocketNode>& nodes = pockets[i];
+    for (auto it = orders[i].rbegin(); it != orders[i].rend(); ++it) {
+      PocketNode& node = nodes[*it];
+      const VertexRef* from_next = node.next >= 0 ? &pockets[i + 1][node.next].minimum : nullptr;
+      const VertexRef* from_parent = node.parent >= 0 ? &nodes[node.parent].minimum : nullptr;
+      node.minimum = choose_minimum(shape, node, evaluated[i].deepest[*it], from_next, from_parent, centroid);
+    }
+  }
 }
 
 // One pocket minimum's life (Section 4.3); `main` is its deepest pocket at the
@@ -461,25 +548,35 @@ PocketHierarchy pocket_hierarchy(const Shape& shape, const std::vector<double>& 
   out.features.alphas = alphas;
   for (std::size_t k = 0; k < shape.polygon.boundary_count(); ++k)
     out.features.in_pocket.emplace_back(shape.polygon.boundary(k).size(), 0);
-  Tracker tracker(shape);
+  // Concavities first, over all samples; then the minima, which look ahead to
+  // the containing pockets; then the minima's lives.
   const std::vector<PocketNode> none;
-  std::vector<double> previous_conc;
+  const Evaluated nothing;
+  std::vector<std::vector<int>> orders;
+  std::vector<Evaluated> evaluated;
   for (std::size_t i = 0; i < alphas.size(); ++i) {
     std::vector<PocketNode> nodes;
     for (const AlphaBridge& b : bridges[i]) {
       PocketNode node;
       if (make_node(shape, b, node)) nodes.push_back(node);
     }
-    const auto order = by_span(nodes);
+    auto order = by_span(nodes);
     link_within(nodes, order, shape);
     if (i > 0) link_across(out.pockets[i - 1], nodes, order, shape);
     const std::vector<PocketNode>& previous = i > 0 ? out.pockets[i - 1] : none;
-    auto conc = evaluate_sample(shape, nodes, order, previous, previous_conc);
-    tracker.step(alphas[i], previous, nodes, conc);
+    Evaluated e = evaluate_sample(shape, nodes, order, previous, i > 0 ? evaluated.back() : nothing);
+    evaluated.push_back(std::move(e));
+    out.pockets.push_back(std::move(nodes));
+    orders.push_back(std::move(order));
+  }
+  resolve_minima(shape, out.pockets, orders, evaluated);
+  Tracker tracker(shape);
+  for (std::size_t i = 0; i < alphas.size(); ++i) {
+    std::vector<PocketNode>& nodes = out.pockets[i];
+    const std::vector<double>& conc = evaluated[i].concavity;
+    tracker.step(alphas[i], i > 0 ? out.pockets[i - 1] : none, nodes, conc);
     mark_in_pocket(shape, nodes, out.features.in_pocket);
     for (std::size_t j = 0; j < nodes.size(); ++j) nodes[j].concavity = conc[j] / shape.diameter;
-    out.pockets.push_back(std::move(nodes));
-    previous_conc = std::move(conc);
   }
   publish(shape, tracker.records(), out);
   return out;

@@ -95,6 +95,26 @@ double area(const Polygon& p) {
   return a;
 }
 
+Point area_centroid(const Polygon& p) {
+  if (p.outer.empty()) return {};
+  // Summed about the first vertex to keep the products small.
+  const Point o = p.outer.front();
+  double area2 = 0, cx = 0, cy = 0;
+  for (std::size_t k = 0; k < p.boundary_count(); ++k) {
+    const Ring& ring = p.boundary(k);
+    const double sign = (k == 0) == is_ccw(ring) ? 1.0 : -1.0;  // outer counts positive, holes negative
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+      const double x0 = ring[j].x - o.x, y0 = ring[j].y - o.y, x1 = ring[i].x - o.x, y1 = ring[i].y - o.y;
+      const double w = sign * (x0 * y1 - x1 * y0);
+      area2 += w;
+      cx += (x0 + x1) * w;
+      cy += (y0 + y1) * w;
+    }
+  }
+  if (area2 == 0) return o;
+  return {o.x + cx / (3 * area2), o.y + cy / (3 * area2)};
+}
+
 bool is_ccw(const Ring& r) { return signed_area(r) > 0; }
 
 void canonical_start(Ring& r) {
