@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,35 @@ TEST(CdtDiagonals, CountsMatchTriangulationsOfConvexPolygonsAndOfAPolygonWithAHo
   EXPECT_TRUE(std::is_sorted(d.begin(), d.end()));
   const std::vector<char> proper = proper_diagonals(ring, d);
   EXPECT_EQ(std::count(proper.begin(), proper.end(), 1), 8);
+}
+
+// The CDT's diagonals as point pairs, mapped back by the inverse of symmetry k.
+std::set<std::pair<std::pair<double, double>, std::pair<double, double>>> cdt_segments(const Shape& s, int k) {
+  std::set<std::pair<std::pair<double, double>, std::pair<double, double>>> out;
+  for (const auto& [u, w] : cdt_diagonals(s, simplified_polygon(s, minima(s, {})))) {
+    const Point a = testing::square_symmetry_inverse(k, s.polygon.boundary(u.boundary)[u.index]);
+    const Point b = testing::square_symmetry_inverse(k, s.polygon.boundary(w.boundary)[w.index]);
+    out.insert(std::minmax(std::pair(a.x, a.y), std::pair(b.x, b.y)));
+  }
+  return out;
+}
+
+// (0,0), (4,0), (4,2), (0,2) lie on one circle, so both diagonals of that
+// rectangle are Delaunay; CGAL's pick follows insertion order. The tie is
+// settled by geometry: equal lengths, so the chord with the end nearest P's
+// centroid (2.14, 1.86), which is (4,2). Every symmetry of the square gives
+// the image of the same triangulation, also for concentric squares, where the
+// faces are cocircular trapezoids (a bump on the outer square makes the
+// shape asymmetric; a symmetric shape may get any image of its own).
+TEST(CdtDiagonals, CocircularTiesAreSettledByGeometry) {
+  const Polygon pentagon{{{0, 0}, {4, 0}, {4, 2}, {3, 5}, {0, 2}}, {}};
+  const Polygon ring{{{0, 0}, {9, 0}, {9, 9}, {2, 9}, {1, 11}, {0, 9}}, {{{3, 3}, {3, 6}, {6, 6}, {6, 3}}}};
+  const auto expect = cdt_segments(normalize(pentagon), 0);
+  EXPECT_EQ(expect, (decltype(expect){{{0, 0}, {4, 2}}, {{0, 2}, {4, 2}}}));
+  for (const Polygon* p : {&pentagon, &ring}) {
+    const auto first = cdt_segments(normalize(*p), 0);
+    for (int k = 1; k < 8; ++k) EXPECT_EQ(cdt_segments(normalize(testing::square_symmetry(k, *p)), k), first) << k;
+  }
 }
 
 TEST(ProperDiagonals, RejectsSegmentsOutsideThroughHolesAlongEdgesAndThroughVertices) {

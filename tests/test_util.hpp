@@ -43,6 +43,29 @@ inline Polygon random_star(unsigned seed, int n, double r0, double r1) {
   return p;
 }
 
+// The 8 symmetries of the square, k = 0..7: bit 2 swaps x and y, then bit 0
+// negates x and bit 1 negates y. k = 0 is the identity; 1, 2, 4 and 7 are
+// reflections, 3, 5 and 6 rotations by multiples of 90 degrees.
+inline Point square_symmetry(int k, Point p) {
+  if (k & 4) std::swap(p.x, p.y);
+  if (k & 1) p.x = -p.x;
+  if (k & 2) p.y = -p.y;
+  return p;
+}
+inline Point square_symmetry_inverse(int k, Point p) {
+  if (k & 1) p.x = -p.x;
+  if (k & 2) p.y = -p.y;
+  if (k & 4) std::swap(p.x, p.y);
+  return p;
+}
+// Every vertex mapped; a reflection leaves the rings clockwise, which
+// normalize() turns back.
+inline Polygon square_symmetry(int k, Polygon p) {
+  for (std::size_t b = 0; b < p.boundary_count(); ++b)
+    for (Point& q : b == 0 ? p.outer : p.holes[b - 1]) q = square_symmetry(k, q);
+  return p;
+}
+
 // A shell command's exit code and its stdout and stderr together.
 struct ShellRun {
   int code = -1;

@@ -27,8 +27,11 @@ SimplifiedPolygon simplified_polygon(const Shape& shape, const FeatureSet& featu
 using VertexPair = std::pair<VertexRef, VertexRef>;
 
 // The diagonals of the constrained Delaunay triangulation of P~: edges between
-// two P~ vertices that lie inside P~ and are not P~ boundary edges. Each pair
-// has first < second; the list is sorted.
+// two P~ vertices that lie inside P~ and are not P~ boundary edges. Where
+// cocircular vertices leave a choice, it is made by geometry (shortest chords
+// first, then by their ends' distances from P's centroid), so every symmetry
+// of the plane maps the result onto its own. Each pair has first < second; the
+// list is sorted.
 std::vector<VertexPair> cdt_diagonals(const Shape& shape, const SimplifiedPolygon& simplified);
 
 // For each pair, whether the segment is a proper diagonal of P: the open
@@ -104,7 +107,10 @@ bool diagonals_cross(const Shape& shape, const Cut& a, const Cut& b);
 struct CutProblem {
   std::vector<Cut> diagonals;          // C: the cuts in some cut set, canonical order
   std::vector<VertexRef> intolerable;  // reflex minima with concavity > tau, ascending
-  std::vector<CutSet> sets;            // by vertex, then by diagonals
+  // By vertex, most concave first, then singles before pairs, each by score,
+  // highest first; ties by the vertices' distances from P's centroid, so that
+  // no symmetry of the plane changes the order (the selection's sweep is greedy).
+  std::vector<CutSet> sets;
   // conflicting_cut_sets(), plus every pair of cut sets whose diagonals cross
   // (only repair cuts can cross another candidate).
   std::vector<std::pair<int, int>> conflicts;

@@ -7,7 +7,11 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
+#include <map>
+#include <numeric>
+#include <tuple>
 
 #include "alphadecomp/cuts.hpp"
 #include "alphadecomp/errors.hpp"
@@ -24,6 +28,7 @@ struct VertexInfo {
 };
 struct FaceInfo {
   int nesting = -1;
+  int index = -1;  // position in CocircularClusters' union-find
   [[nodiscard]] bool in_domain() const { return nesting % 2 == 1; }
 };
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, K>;
@@ -59,6 +64,116 @@ void mark_domains(CDT& cdt) {
   }
 }
 
+// Four cocircular vertices (a rectangle or an isosceles trapezoid of grid
+// points, common on pixel outlines) have two Delaunay diagonals, and CGAL
+// keeps the one its insertion order leads to, so a mirrored shape would get
+// the other. Such ties are settled by geometry instead: the in-domain faces
+// joined across unconstrained edges whose four vertices are cocircular form
+// convex polygons inscribed in one circle ("clusters"), and each cluster is
+// triangulated greedily, its shortest chords first; chords of equal length
+// by the distance of their nearer end from P's centroid, then of their farther
+// end. Every isometry of the plane maps that triangulation onto its own.
+class CocircularClusters {
+ public:
+  explicit CocircularClusters(const CDT& cdt) {
+    int n = 0;
+    for (auto f : cdt.all_face_handles()) f->info().index = n++;
+    parent_.resize(static_cast<std::size_t>(n));
+    std::iota(parent_.begin(), parent_.end(), 0);
+    for (auto e : cdt.finite_edges())
+      if (tied(cdt, e)) unite(e.first->info().index, e.first->neighbor(e.second)->info().index);
+  }
+
+  // An unconstrained edge between two in-domain faces whose vertices are cocircular.
+  static bool tied(const CDT& cdt, const CDT::Edge& e) {
+    if (cdt.is_constrained(e)) return false;
+    const CDT::Face_handle f = e.first;
+    const CDT::Face_handle g = f->neighbor(e.second);
+    if (cdt.is_infinite(f) || cdt.is_infinite(g) || !f->info().in_domain() || !g->info().in_domain()) return false;
+    return cdt.side_of_oriented_circle(f, g->vertex(g->index(f))->point()) == CGAL::ON_ORIENTED_BOUNDARY;
+  }
+
+  int root(CDT::Face_handle f) { return find(f->info().index); }
+
+ private:
+  int find(int i) {
+    auto at = [&](int j) -> int& { return parent_[static_cast<std::size_t>(j)]; };
+    while (at(i) != i) i = at(i) = at(at(i));
+    return i;
+  }
+  void unite(int a, int b) { parent_[static_cast<std::size_t>(find(a))] = find(b); }
+
+  std::vector<int> parent_;
+};
+
+// The cluster's vertices in counter-clockwise order, from its boundary edges:
+// the face edges whose other side is not in the cluster.
+std::vector<CDT::Vertex_handle> cluster_ring(const std::vector<CDT::Face_handle>& faces, CocircularClusters& clusters,
+                                             int root) {
+  std::map<CDT::Vertex_handle, CDT::Vertex_handle> next;
+  for (auto f : faces)
+    for (int i = 0; i < 3; ++i)
+      if (clusters.root(f->neighbor(i)) != root) next[f->vertex(CDT::ccw(i))] = f->vertex(CDT::cw(i));
+  std::vector<CDT::Vertex_handle> ring;
+  if (next.empty()) return ring;
+  CDT::Vertex_handle v = next.begin()->first;
+  do {
+    ring.push_back(v);
+    v = next.at(v);
+  } while (v != ring.front() && ring.size() <= next.size());
+  return ring;
+}
+
+// Above this many vertices (only a hand-made polygon has so many on one
+// circle) a cluster is fanned from its vertex nearest the centroid instead:
+// the greedy triangulation looks at all k^2 chords.
+constexpr std::size_t kGreedyClusterLimit = 64;
+
+// The cluster's triangulation, as pairs of positions in `ring`: greedy by
+// the key above; the P~ vertex order only decides for a symmetric P.
+std::vector<std::pair<int, int>> canonical_chords(const std::vector<CDT::Vertex_handle>& ring, Point centroid) {
+  const int k = static_cast<int>(ring.size());
+  std::vector<double> radius;
+  for (const auto& v : ring) radius.push_back(std::hypot(v->point().x() - centroid.x, v->point().y() - centroid.y));
+  auto id = [&](int i) { return ring[static_cast<std::size_t>(i)]->info().id; };
+  std::vector<std::pair<int, int>> out;
+  if (ring.size() > kGreedyClusterLimit) {
+    int apex = 0;
+    for (int i = 1; i < k; ++i)
+      if (std::pair(radius[i], id(i)) < std::pair(radius[apex], id(apex))) apex = i;
+    for (int d = 2; d < k - 1; ++d) out.emplace_back(apex, (apex + d) % k);
+    return out;
+  }
+  struct Chord {
+    double length2;  // exact: grid integers
+    double near, far;
+    int lo_id, hi_id;
+    int i, j;
+  };
+  std::vector<Chord> chords;
+  for (int i = 0; i < k; ++i)
+    for (int j = i + 2; j < k; ++j) {
+      if (i == 0 && j == k - 1) continue;
+      const double length2 = CGAL::squared_distance(ring[static_cast<std::size_t>(i)]->point(), ring[static_cast<std::size_t>(j)]->point());
+      chords.push_back({length2, std::min(radius[i], radius[j]), std::max(radius[i], radius[j]),
+                        std::min(id(i), id(j)), std::max(id(i), id(j)), i, j});
+    }
+  std::sort(chords.begin(), chords.end(), [](const Chord& a, const Chord& b) {
+    return std::tie(a.length2, a.near, a.far, a.lo_id, a.hi_id) < std::tie(b.length2, b.near, b.far, b.lo_id, b.hi_id);
+  });
+  // Chords of a convex polygon cross when exactly one end of one lies strictly between the ends of the other.
+  auto crosses = [](std::pair<int, int> a, const Chord& c) {
+    const bool in_i = a.first < c.i && c.i < a.second;
+    const bool in_j = a.first < c.j && c.j < a.second;
+    return c.i != a.first && c.i != a.second && c.j != a.first && c.j != a.second && in_i != in_j;
+  };
+  for (const Chord& c : chords) {
+    if (std::none_of(out.begin(), out.end(), [&](const auto& o) { return crosses(o, c); })) out.emplace_back(c.i, c.j);
+    if (static_cast<int>(out.size()) == k - 3) break;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<VertexPair> cdt_diagonals(const Shape& shape, const SimplifiedPolygon& simplified) {
@@ -83,17 +198,32 @@ std::vector<VertexPair> cdt_diagonals(const Shape& shape, const SimplifiedPolygo
   std::vector<VertexPair> out;
   if (cdt.dimension() < 2) return out;
   mark_domains(cdt);
-  for (auto e : cdt.finite_edges()) {
-    if (cdt.is_constrained(e)) continue;
-    CDT::Face_handle f = e.first;
-    if (!f->info().in_domain() && !f->neighbor(e.second)->info().in_domain()) continue;
-    const int a = f->vertex(CDT::cw(e.second))->info().id;
-    const int b = f->vertex(CDT::ccw(e.second))->info().id;
-    if (a < 0 || b < 0) continue;
+  auto add = [&](CDT::Vertex_handle u, CDT::Vertex_handle v) {
+    const int a = u->info().id;
+    const int b = v->info().id;
+    if (a < 0 || b < 0) return;
     VertexRef s = refs[static_cast<std::size_t>(a)];
     VertexRef t = refs[static_cast<std::size_t>(b)];
     if (t < s) std::swap(s, t);
     out.emplace_back(s, t);
+  };
+  CocircularClusters clusters(cdt);
+  std::map<int, std::vector<CDT::Face_handle>> tied_faces;
+  for (auto e : cdt.finite_edges()) {
+    if (cdt.is_constrained(e)) continue;
+    CDT::Face_handle f = e.first;
+    if (!f->info().in_domain() && !f->neighbor(e.second)->info().in_domain()) continue;
+    if (CocircularClusters::tied(cdt, e)) continue;  // re-triangulated below
+    add(f->vertex(CDT::cw(e.second)), f->vertex(CDT::ccw(e.second)));
+  }
+  for (auto f : cdt.finite_face_handles())
+    if (f->info().in_domain()) tied_faces[clusters.root(f)].push_back(f);
+  const Point centroid = detail::grid_centroid(shape);
+  for (const auto& [root, faces] : tied_faces) {
+    if (faces.size() < 2) continue;
+    const auto ring = cluster_ring(faces, clusters, root);
+    for (const auto& [i, j] : canonical_chords(ring, centroid))
+      add(ring[static_cast<std::size_t>(i)], ring[static_cast<std::size_t>(j)]);
   }
   std::sort(out.begin(), out.end());
   return out;

@@ -51,6 +51,16 @@ CutProblem cut_problem(const Shape& shape, const FeatureSet& features, const std
   problem.intolerable.erase(std::unique(problem.intolerable.begin(), problem.intolerable.end()),
                             problem.intolerable.end());
 
+  // The minima and, below, their cut sets in an order that no symmetry of the
+  // plane changes: repairs accumulate and the selection's sweep is greedy,
+  // so the order they are visited in decides ties.
+  const detail::InvariantOrder order(shape);
+  const detail::FeatureIndex depth(features);
+  std::vector<VertexRef> by_depth = problem.intolerable;
+  detail::sort_descending_with_ties(
+      by_depth.begin(), by_depth.end(), [&](VertexRef v) { return depth.concavity(v); },
+      [&](VertexRef a, VertexRef b) { return order.rank(a) < order.rank(b); });
+
   // C: the kept cuts incident to an intolerable minimum.
   auto intolerable = [&](VertexRef v) {
     return std::binary_search(problem.intolerable.begin(), problem.intolerable.end(), v);
@@ -65,11 +75,11 @@ CutProblem cut_problem(const Shape& shape, const FeatureSet& features, const std
     detail::ProperDiagonals proper;
   };
   std::unique_ptr<Repair> repair;
-  for (VertexRef v : problem.intolerable) {
+  for (VertexRef v : by_depth) {
     if (!minimum_cut_sets(shape, v, problem.diagonals).empty()) continue;
     if (!repair) repair.reset(new Repair{detail::FeatureIndex(features), simplified_polygon(shape, features), detail::ProperDiagonals(shape)});
     const std::vector<Cut> repairs =
-        detail::repair_cuts(shape, repair->index, repair->simplified, repair->proper, v, kRepairCuts);
+        detail::repair_cuts(shape, repair->index, order, repair->simplified, repair->proper, v, kRepairCuts);
     if (!repairs.empty()) ++problem.repaired;
     problem.diagonals.insert(problem.diagonals.end(), repairs.begin(), repairs.end());
   }
@@ -88,8 +98,21 @@ CutProblem cut_problem(const Shape& shape, const FeatureSet& features, const std
       repair_flags.push_back(flag);
     }
   }
-  for (VertexRef v : problem.intolerable)
-    for (CutSet& s : minimum_cut_sets(shape, v, problem.diagonals)) problem.sets.push_back(std::move(s));
+  // Per minimum: singles before pairs, each by score, highest first.
+  auto score = [&](const CutSet& c) {
+    double t = 0;
+    for (int d : c.diagonals) t += problem.diagonals[static_cast<std::size_t>(d)].score;
+    return t;
+  };
+  for (VertexRef v : by_depth) {
+    std::vector<CutSet> sets = minimum_cut_sets(shape, v, problem.diagonals);
+    const auto pairs = std::stable_partition(sets.begin(), sets.end(), [](const CutSet& c) { return c.diagonals.size() == 1; });
+    for (auto [from, to] : {std::pair(sets.begin(), pairs), std::pair(pairs, sets.end())})
+      detail::sort_descending_with_ties(from, to, score, [&](const CutSet& a, const CutSet& b) {
+        return order.rank(a, problem.diagonals) < order.rank(b, problem.diagonals);
+      });
+    for (CutSet& c : sets) problem.sets.push_back(std::move(c));
+  }
   problem.conflicts = conflicting_cut_sets(problem.diagonals, problem.sets);
 
   // Repair cuts are not CDT edges: cut sets with crossing diagonals conflict.

@@ -1,10 +1,14 @@
 // Exact angle predicates at a vertex of P, on the shape's integer grid, and a
 // lookup from vertices to pocket minima. Shared by the Section 5 stages.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "alphadecomp/cuts.hpp"
@@ -23,6 +27,9 @@ using split_detail::cross;
 using split_detail::dot;
 
 IPoint grid_vertex(const Shape& shape, VertexRef v);
+// P's area centroid in grid coordinates (not rounded), the reference point of
+// the tie-breaks below.
+Point grid_centroid(const Shape& shape);
 
 // The interior angle of P at a vertex: the counter-clockwise sweep from `out`
 // (towards the next vertex) to `in` (towards the previous one), because the
@@ -71,6 +78,43 @@ class FeatureIndex {
   std::map<VertexRef, int> index_;
 };
 
+// Tie-breaks for Section 5 that no symmetry of the plane changes, in place of
+// the vertex numbering, which a mirror reverses (docs/algorithm.md, "Ties in
+// Section 5"). Every vertex of P is ranked by its distance from P's area
+// centroid; only vertices at exactly equal distances, which a symmetric P
+// has, fall back to their VertexRef.
+class InvariantOrder {
+ public:
+  explicit InvariantOrder(const Shape& shape);
+  [[nodiscard]] int rank(VertexRef v) const;
+  // A cut's ends by rank, lower first.
+  [[nodiscard]] std::pair<int, int> rank(const Cut& c) const;
+  // A cut set's diagonals (indices into `diagonals`) by rank, ascending.
+  [[nodiscard]] std::vector<std::pair<int, int>> rank(const CutSet& s, const std::vector<Cut>& diagonals) const;
+
+ private:
+  std::vector<std::vector<int>> rank_;
+};
+
+// Scores or concavities that differ only by rounding (the same sum formed in
+// another order, or a mirrored shape's): relative 1e-9, as the selection's
+// comparison of values.
+inline bool equal_up_to_rounding(double a, double b) { return std::abs(a - b) <= 1e-9 * (1 + std::abs(b)); }
+
+// Sorts [first, last) by value(x) descending, then each run of neighbours
+// whose values are equal up to rounding by `tie_less`: a strict weak order
+// throughout, so that ties are settled by `tie_less` and not by noise.
+template <class It, class Value, class TieLess>
+void sort_descending_with_ties(It first, It last, Value value, TieLess tie_less) {
+  std::sort(first, last, [&](const auto& a, const auto& b) { return value(a) > value(b); });
+  for (It run = first; run != last;) {
+    It end = std::next(run);
+    while (end != last && equal_up_to_rounding(value(*std::prev(end)), value(*end))) ++end;
+    std::sort(run, end, tie_less);
+    run = end;
+  }
+}
+
 // make_cut() without its checks, for callers that score many cuts of one
 // feature set (the index is built once).
 Cut scored_cut(const Shape& shape, const FeatureIndex& index, VertexRef s, VertexRef t);
@@ -93,7 +137,7 @@ class ProperDiagonals {
 };
 
 // repair_cuts() with what does not depend on v built once by the caller.
-std::vector<Cut> repair_cuts(const Shape& shape, const FeatureIndex& index, const SimplifiedPolygon& simplified,
-                             ProperDiagonals& proper, VertexRef v, int limit);
+std::vector<Cut> repair_cuts(const Shape& shape, const FeatureIndex& index, const InvariantOrder& order,
+                             const SimplifiedPolygon& simplified, ProperDiagonals& proper, VertexRef v, int limit);
 
 }  // namespace alphadecomp::detail

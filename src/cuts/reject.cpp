@@ -21,9 +21,10 @@ bool same_subtree(const FeatureSet& features, int a, int b) {
   return on_chain(a, b) || on_chain(b, a);
 }
 
-// Cut sets ordered for a backup: fewest diagonals, then the highest score,
-// then canonical order.
-bool better_backup(const std::vector<Cut>& cuts, const CutSet& a, const CutSet& b) {
+// Cut sets ordered for a backup: fewest diagonals, then the highest score
+// (equal up to rounding counts as equal), then InvariantOrder.
+bool better_backup(const std::vector<Cut>& cuts, const detail::InvariantOrder& order, const CutSet& a,
+                   const CutSet& b) {
   if (a.diagonals.size() != b.diagonals.size()) return a.diagonals.size() < b.diagonals.size();
   auto score = [&](const CutSet& s) {
     double t = 0;
@@ -31,8 +32,8 @@ bool better_backup(const std::vector<Cut>& cuts, const CutSet& a, const CutSet& 
     return t;
   };
   const double sa = score(a), sb = score(b);
-  if (sa != sb) return sa > sb;
-  return a.diagonals < b.diagonals;
+  if (!detail::equal_up_to_rounding(sa, sb)) return sa > sb;
+  return order.rank(a, cuts) < order.rank(b, cuts);
 }
 
 // For minimum v with its diagonals to other minima (`to_minima`) and to
@@ -40,8 +41,9 @@ bool better_backup(const std::vector<Cut>& cuts, const CutSet& a, const CutSet& 
 // They are v's best backup cut set made of outside diagonals only, and for each
 // diagonal to a minimum that cannot resolve v alone, the best outside partner
 // that resolves v together with it.
-std::vector<int> outside_keepers(const Shape& shape, VertexRef v, const std::vector<Cut>& cuts,
-                                 const std::vector<int>& to_minima, const std::vector<int>& outside) {
+std::vector<int> outside_keepers(const Shape& shape, const detail::InvariantOrder& order, VertexRef v,
+                                 const std::vector<Cut>& cuts, const std::vector<int>& to_minima,
+                                 const std::vector<int>& outside) {
   std::vector<int> local = to_minima;
   local.insert(local.end(), outside.begin(), outside.end());
   std::sort(local.begin(), local.end());
@@ -58,7 +60,7 @@ std::vector<int> outside_keepers(const Shape& shape, VertexRef v, const std::vec
     const bool all_outside = std::all_of(s.diagonals.begin(), s.diagonals.end(),
                                          [&](int d) { return is_outside[static_cast<std::size_t>(d)] != 0; });
     if (all_outside) {
-      if (!backup || better_backup(sub, s, *backup)) backup = &s;
+      if (!backup || better_backup(sub, order, s, *backup)) backup = &s;
       continue;
     }
     if (s.diagonals.size() != 2) continue;
@@ -66,7 +68,7 @@ std::vector<int> outside_keepers(const Shape& shape, VertexRef v, const std::vec
     if (is_outside[static_cast<std::size_t>(d0)] == is_outside[static_cast<std::size_t>(d1)]) continue;
     const int minimum = is_outside[static_cast<std::size_t>(d0)] ? d1 : d0;
     auto it = partner.find(minimum);
-    if (it == partner.end() || better_backup(sub, s, *it->second)) partner[minimum] = &s;
+    if (it == partner.end() || better_backup(sub, order, s, *it->second)) partner[minimum] = &s;
   }
   std::vector<int> keep;
   auto keep_outside = [&](const CutSet& s) {
@@ -85,6 +87,7 @@ std::vector<int> outside_keepers(const Shape& shape, VertexRef v, const std::vec
 Rejection early_rejection(const Shape& shape, const FeatureSet& features, const std::vector<Cut>& cuts,
                           double tau) {
   const detail::FeatureIndex index(features);
+  const detail::InvariantOrder order(shape);
   auto intolerable = [&](int f) { return f >= 0 && features.features[static_cast<std::size_t>(f)].concavity > tau; };
   Rejection r;
   std::vector<char> keep(cuts.size(), 0);
@@ -116,7 +119,7 @@ Rejection early_rejection(const Shape& shape, const FeatureSet& features, const 
   }
   for (const auto& [v, lists] : at) {
     if (lists.second.empty()) continue;
-    for (int d : outside_keepers(shape, v, cuts, lists.first, lists.second)) keep[static_cast<std::size_t>(d)] = 1;
+    for (int d : outside_keepers(shape, order, v, cuts, lists.first, lists.second)) keep[static_cast<std::size_t>(d)] = 1;
   }
   const int decided = r.outside + r.subtree + r.tolerable;
   for (std::size_t i = 0; i < cuts.size(); ++i) {

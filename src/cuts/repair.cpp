@@ -13,13 +13,13 @@ namespace alphadecomp {
 
 namespace detail {
 
-std::vector<Cut> repair_cuts(const Shape& shape, const FeatureIndex& index, const SimplifiedPolygon& simplified,
-                             ProperDiagonals& proper, VertexRef v, int limit) {
+std::vector<Cut> repair_cuts(const Shape& shape, const FeatureIndex& index, const InvariantOrder& order,
+                             const SimplifiedPolygon& simplified, ProperDiagonals& proper, VertexRef v, int limit) {
   std::vector<Cut> out;
   if (limit <= 0 || !corner(shape, v).reflex()) return out;
   // Whether a cut resolves v depends only on its direction, which is cheap;
   // properness walks the cut through the polygon, so it is asked last, best
-  // score first (ties in canonical order), and only until `limit` are found.
+  // score first (ties by InvariantOrder), and only until `limit` are found.
   std::vector<Cut> resolving;
   for (std::size_t k = 0; k < simplified.rings.size(); ++k) {
     for (int i : simplified.rings[k]) {
@@ -29,10 +29,9 @@ std::vector<Cut> repair_cuts(const Shape& shape, const FeatureIndex& index, cons
       if (resolves(shape, v, {c})) resolving.push_back(c);
     }
   }
-  std::sort(resolving.begin(), resolving.end(), [](const Cut& a, const Cut& b) {
-    if (a.score != b.score) return a.score > b.score;
-    return std::pair(a.from, a.to) < std::pair(b.from, b.to);
-  });
+  sort_descending_with_ties(
+      resolving.begin(), resolving.end(), [](const Cut& c) { return c.score; },
+      [&](const Cut& a, const Cut& b) { return order.rank(a) < order.rank(b); });
   for (const Cut& c : resolving) {
     if (out.size() == static_cast<std::size_t>(limit)) break;
     if (proper(c.from, c.to)) out.push_back(c);
@@ -45,8 +44,9 @@ std::vector<Cut> repair_cuts(const Shape& shape, const FeatureIndex& index, cons
 std::vector<Cut> repair_cuts(const Shape& shape, const FeatureSet& features, VertexRef v, int limit) {
   if (limit <= 0 || !detail::corner(shape, v).reflex()) return {};
   const detail::FeatureIndex index(features);
+  const detail::InvariantOrder order(shape);
   detail::ProperDiagonals proper(shape);
-  return detail::repair_cuts(shape, index, simplified_polygon(shape, features), proper, v, limit);
+  return detail::repair_cuts(shape, index, order, simplified_polygon(shape, features), proper, v, limit);
 }
 
 bool diagonals_cross(const Shape& shape, const Cut& a, const Cut& b) {

@@ -34,6 +34,40 @@ void check_feature_set(const Polygon& p, const FeatureSet& features) {
 
 namespace detail {
 
+Point grid_centroid(const Shape& shape) {
+  const Point c = area_centroid(shape.polygon);
+  return {(c.x - shape.grid.origin_x) * shape.grid.scale, (c.y - shape.grid.origin_y) * shape.grid.scale};
+}
+
+InvariantOrder::InvariantOrder(const Shape& shape) {
+  const Point c = area_centroid(shape.polygon);
+  std::vector<std::pair<double, VertexRef>> by_radius;
+  for (std::size_t k = 0; k < shape.polygon.boundary_count(); ++k) {
+    const Ring& ring = shape.polygon.boundary(k);
+    rank_.emplace_back(ring.size(), 0);
+    for (std::size_t i = 0; i < ring.size(); ++i)
+      by_radius.emplace_back(distance(ring[i], c), VertexRef{static_cast<int>(k), static_cast<int>(i)});
+  }
+  std::sort(by_radius.begin(), by_radius.end());
+  for (std::size_t r = 0; r < by_radius.size(); ++r) {
+    const VertexRef v = by_radius[r].second;
+    rank_[static_cast<std::size_t>(v.boundary)][static_cast<std::size_t>(v.index)] = static_cast<int>(r);
+  }
+}
+
+int InvariantOrder::rank(VertexRef v) const {
+  return rank_[static_cast<std::size_t>(v.boundary)][static_cast<std::size_t>(v.index)];
+}
+
+std::pair<int, int> InvariantOrder::rank(const Cut& c) const { return std::minmax(rank(c.from), rank(c.to)); }
+
+std::vector<std::pair<int, int>> InvariantOrder::rank(const CutSet& s, const std::vector<Cut>& diagonals) const {
+  std::vector<std::pair<int, int>> out;
+  for (int d : s.diagonals) out.push_back(rank(diagonals[static_cast<std::size_t>(d)]));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 Cut scored_cut(const Shape& shape, const FeatureIndex& index, VertexRef s, VertexRef t) {
   if (t < s) std::swap(s, t);
   Cut c;
