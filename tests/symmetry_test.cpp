@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <random>
 #include <sstream>
 #include <string>
@@ -38,7 +40,7 @@ Signature signature(const Polygon& p) {
 // enclosing circle taken the other way round), so they agree to rounding:
 // 5.7e-16 at most over the 1400 MPEG-7 tracings under the 8 symmetries. 1e-12
 // is far above that and far below any real difference of concavity (the
-// hierarchy counts depths within 1e-9 D as ties).
+// hierarchy counts depths within 1e-7 D as ties).
 constexpr double kRounding = 1e-12;
 
 // "" when equal, else the first difference.
@@ -122,6 +124,21 @@ TEST(SymmetryData, AppleOneKeepsThreeComponentsInEveryOrientation) {
     ASSERT_FALSE(s.concavities.empty());
     EXPECT_NEAR(s.concavities[0], 0.19023, 1e-5) << "symmetry " << k;
   }
+}
+
+// Rotation by 33 degrees is exact only up to the grid that normalize() snaps
+// the shape to (about 1e-8 D), so the concavity agrees to that; the stem's
+// tied notch corners stay tied, and the count stays 3.
+TEST(SymmetryData, AppleOneRotatedBy33DegreesKeepsThreeComponents) {
+  ALPHADECOMP_REQUIRE_DATA("mpeg7");
+  Polygon p = trace(read_image((data_path_ / "apple-1.gif").string()));
+  const double c = std::cos(33 * std::numbers::pi / 180), s = std::sin(33 * std::numbers::pi / 180);
+  for (std::size_t b = 0; b < p.boundary_count(); ++b)
+    for (Point& q : b == 0 ? p.outer : p.holes[b - 1]) q = {c * q.x - s * q.y, s * q.x + c * q.y};
+  const Signature sig = signature(p);
+  EXPECT_EQ(sig.components, 3u);
+  ASSERT_FALSE(sig.concavities.empty());
+  EXPECT_NEAR(sig.concavities[0], 0.19023, 1e-5);
 }
 
 TEST(SymmetryData, Mpeg7TracingsKeepCountsAndConcavities) {

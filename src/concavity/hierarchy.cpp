@@ -224,9 +224,12 @@ void link_across(std::vector<PocketNode>& previous, const std::vector<PocketNode
 // fraction of D are equally deep. Exact ties are common on pixel outlines (the
 // two corners of a flat notch bottom facing an axis-parallel bridge), and a
 // mirrored shape computes the same depths with its bridges' ends swapped, which
-// moves them by a few ulps; 1e-9 D is far above that and far below any real
-// difference of depth.
-constexpr double kTieFraction = 1e-9;
+// moves them by a few ulps. A shape rotated by any other angle is exact only
+// up to its grid: normalize() snaps it to units of at most 2^-26 D, which moves
+// a depth by up to about 1e-8 D (MPEG-7 apple-1 turned by 33 degrees). 1e-7 D
+// is above both and far below any real difference of depth (on a pixel
+// outline of diameter 1000, 1e-4 pixel).
+constexpr double kTieFraction = 1e-7;
 
 // A pocket's deepest vertices: every Eq. 1 / Eq. 2 candidate within the tie
 // tolerance of the largest value.
