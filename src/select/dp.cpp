@@ -7,13 +7,24 @@
 // that hold the same state: a column usually repeats its left neighbour, and
 // C_m added to a state does not depend on n, so it is computed once per
 // distinct state of the previous row. Conflicts are bitsets too, so removing
-// the complement of C_m costs a few words instead of a search per member. On a
-// 1024-vertex random star (488 cut sets, 61 166 conflicts) this is what keeps
-// the selection in milliseconds rather than seconds.
+// the complement of C_m costs a few words instead of a search per member.
+//
+// Each state also carries the union of its sets' diagonals and owners, so
+// that adding C_m only looks at the sets it removes; and a running sum of its
+// diagonals' scores with a bound on its error. The value that the table
+// compares is the score summed in ascending diagonal order, as evaluate()
+// sums it; the running sum decides a comparison whenever its error bound
+// cannot change the outcome (every exact tie among them, since the
+// comparison's tolerance is far above the bound), and the ordered sums are
+// computed for the rare comparison it cannot decide. So every comparison, and
+// the table, is the same as with the ordered sums throughout, at a cost per
+// state that no longer grows with its size.
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 
 #include "select/model.hpp"
@@ -25,40 +36,106 @@ using Word = std::uint64_t;
 constexpr int kWordBits = 64;
 
 std::size_t words_for(std::size_t bits) { return (bits + kWordBits - 1) / kWordBits; }
-bool test(const std::vector<Word>& b, int i) {
+bool test(const Word* b, int i) {
   return (b[static_cast<std::size_t>(i) / kWordBits] >> (static_cast<unsigned>(i) % kWordBits)) & 1U;
 }
-void set(std::vector<Word>& b, int i) {
-  b[static_cast<std::size_t>(i) / kWordBits] |= Word{1} << (static_cast<unsigned>(i) % kWordBits);
+void set(Word* b, int i) { b[static_cast<std::size_t>(i) / kWordBits] |= Word{1} << (static_cast<unsigned>(i) % kWordBits); }
+void clear(Word* b, int i) {
+  b[static_cast<std::size_t>(i) / kWordBits] &= ~(Word{1} << (static_cast<unsigned>(i) % kWordBits));
 }
-bool intersects(const std::vector<Word>& a, const std::vector<Word>& b) {
-  for (std::size_t w = 0; w < a.size(); ++w)
+bool intersects(const Word* a, const std::vector<Word>& b) {
+  for (std::size_t w = 0; w < b.size(); ++w)
     if (a[w] & b[w]) return true;
   return false;
 }
-// Calls f(i) for every set bit i, ascending.
+// Calls f(i) for every set bit i of the first `words` words, ascending.
 template <class F>
-void for_each_bit(const std::vector<Word>& b, F f) {
-  for (std::size_t w = 0; w < b.size(); ++w) {
+void for_each_bit(const Word* b, std::size_t words, F f) {
+  for (std::size_t w = 0; w < words; ++w) {
     for (Word x = b[w]; x != 0; x &= x - 1) f(static_cast<int>(w * kWordBits + static_cast<std::size_t>(std::countr_zero(x))));
   }
 }
 
+// One state: its bits (cut sets, then diagonals, then owners) and its value.
 struct State {
-  std::vector<Word> sets;  // the chosen cut sets
-  Value value;
-  int size = 0;  // |union of the sets' diagonals|
+  int refs = 0;
+  int resolved = 0;
+  int size = 0;           // |union of the sets' diagonals|
+  long double sum = 0;    // the diagonals' scores, summed in any order
+  long double error = 0;  // |sum - exact sum| is at most this
+  State* next_free = nullptr;
+  std::vector<Word> bits;
 };
-using StatePtr = std::shared_ptr<const State>;
+
+// States are recycled through a free list: the table makes and drops one per
+// distinct state per row. References are counted without atomics (the
+// selection runs on one thread).
+class Pool {
+ public:
+  explicit Pool(std::size_t words) : words_(words) {}
+  Pool(const Pool&) = delete;
+  Pool& operator=(const Pool&) = delete;
+  State* make() {
+    if (!free_) {
+      owned_.push_back(std::make_unique<State>());
+      owned_.back()->bits.assign(words_, 0);
+      return owned_.back().get();
+    }
+    State* s = free_;
+    free_ = s->next_free;
+    return s;
+  }
+  void drop(State* s) {
+    s->next_free = free_;
+    free_ = s;
+  }
+
+ private:
+  std::size_t words_;
+  std::vector<std::unique_ptr<State>> owned_;
+  State* free_ = nullptr;
+};
+
+class Ref {
+ public:
+  Ref() = default;
+  Ref(State* s, Pool* pool) : s_(s), pool_(pool) { ++s_->refs; }
+  Ref(const Ref& o) : s_(o.s_), pool_(o.pool_) {
+    if (s_) ++s_->refs;
+  }
+  Ref(Ref&& o) noexcept : s_(o.s_), pool_(o.pool_) { o.s_ = nullptr; }
+  Ref& operator=(Ref o) noexcept {
+    std::swap(s_, o.s_);
+    std::swap(pool_, o.pool_);
+    return *this;
+  }
+  ~Ref() {
+    if (s_ && --s_->refs == 0) pool_->drop(s_);
+  }
+  const State* operator->() const { return s_; }
+  const State& operator*() const { return *s_; }
+  friend bool operator==(const Ref& a, const Ref& b) { return a.s_ == b.s_; }
+
+ private:
+  State* s_ = nullptr;
+  Pool* pool_ = nullptr;
+};
+
+constexpr long double kDoubleUnit = std::numeric_limits<double>::epsilon() / 2;
+constexpr long double kLongUnit = std::numeric_limits<long double>::epsilon() / 2;
 
 class Knapsack {
  public:
   explicit Knapsack(const SelectionModel& model)
       : model_(model), problem_(*model.problem), set_words_(words_for(problem_.sets.size())),
         diagonal_words_(words_for(problem_.diagonals.size())), owner_words_(words_for(problem_.intolerable.size())),
-        conflicts_(problem_.sets.size(), std::vector<Word>(set_words_, 0)), endpoint_owner_(problem_.diagonals.size()) {
-    for (std::size_t i = 0; i < problem_.sets.size(); ++i)
-      for (int j : model_.conflicts[i]) set(conflicts_[i], j);
+        pool_(set_words_ + diagonal_words_ + owner_words_),
+        conflicts_(problem_.sets.size(), std::vector<Word>(set_words_, 0)), endpoint_owner_(problem_.diagonals.size()),
+        sets_with_(problem_.diagonals.size()), mark_(problem_.diagonals.size(), 0), owner_mark_(problem_.intolerable.size(), 0) {
+    for (std::size_t i = 0; i < problem_.sets.size(); ++i) {
+      for (int j : model_.conflicts[i]) set(conflicts_[i].data(), j);
+      for (int d : problem_.sets[i].diagonals) sets_with_[static_cast<std::size_t>(d)].push_back(static_cast<int>(i));
+    }
     for (std::size_t d = 0; d < problem_.diagonals.size(); ++d) {
       const Cut& c = problem_.diagonals[d];
       const VertexRef ends[2] = {c.from, c.to};
@@ -71,55 +148,137 @@ class Knapsack {
     }
   }
 
-  StatePtr empty() const {
-    auto s = std::make_shared<State>();
-    s->sets.assign(set_words_, 0);
-    return s;
+  Ref empty() {
+    State* s = pool_.make();
+    std::fill(s->bits.begin(), s->bits.end(), 0);
+    s->resolved = s->size = 0;
+    s->sum = s->error = 0;
+    return {s, &pool_};
   }
 
   // (S \ complement(C_m)) + C_m, plus the cut sets of other vertices that the
   // new diagonals already form (so a cut shared by two minima resolves both).
-  StatePtr add(const StatePtr& s, int m) {
-    if (test(s->sets, m)) return s;
-    auto out = std::make_shared<State>();
-    out->sets = s->sets;
+  Ref add(const Ref& s, int m) {
+    if (test(sets(*s), m)) return s;
+    State* o = pool_.make();
+    o->bits = s->bits;
+    o->sum = s->sum;
+    o->error = s->error;
+    o->size = s->size;
+    o->resolved = s->resolved;
+    Word* out_sets = o->bits.data();
+    Word* diagonals = out_sets + set_words_;
+    Word* owners = diagonals + diagonal_words_;
     const std::vector<Word>& complement = conflicts_[static_cast<std::size_t>(m)];
-    for (std::size_t w = 0; w < set_words_; ++w) out->sets[w] &= ~complement[w];
-    set(out->sets, m);
-    std::vector<Word> diagonals(diagonal_words_, 0), owners(owner_words_, 0);
-    for_each_bit(out->sets, [&](int i) { take(i, diagonals, owners); });
+    // The removed sets' diagonals and owners stay only where a remaining set has them too.
+    touched_.clear();
+    touched_owners_.clear();
+    for (std::size_t w = 0; w < set_words_; ++w) {
+      for (Word x = out_sets[w] & complement[w]; x != 0; x &= x - 1) {
+        const int r = static_cast<int>(w * kWordBits + static_cast<std::size_t>(std::countr_zero(x)));
+        for (int d : problem_.sets[static_cast<std::size_t>(r)].diagonals) touch(d);
+        touch_owner(model_.owner[static_cast<std::size_t>(r)]);
+      }
+      out_sets[w] &= ~complement[w];
+    }
+    set(out_sets, m);
+    for (int d : problem_.sets[static_cast<std::size_t>(m)].diagonals) {
+      if (!test(diagonals, d)) {
+        set(diagonals, d);
+        ++o->size;
+        change_sum(*o, problem_.diagonals[static_cast<std::size_t>(d)].score);
+      }
+    }
+    if (!test(owners, model_.owner[static_cast<std::size_t>(m)])) {
+      set(owners, model_.owner[static_cast<std::size_t>(m)]);
+      ++o->resolved;
+    }
+    for (int d : touched_) {
+      mark_[static_cast<std::size_t>(d)] = 0;
+      const auto& with = sets_with_[static_cast<std::size_t>(d)];
+      if (std::none_of(with.begin(), with.end(), [&](int j) { return test(out_sets, j); })) {
+        clear(diagonals, d);
+        --o->size;
+        change_sum(*o, -problem_.diagonals[static_cast<std::size_t>(d)].score);
+      }
+    }
+    for (int v : touched_owners_) {
+      owner_mark_[static_cast<std::size_t>(v)] = 0;
+      const auto& of = model_.sets_of[static_cast<std::size_t>(v)];
+      if (std::none_of(of.begin(), of.end(), [&](int j) { return test(out_sets, j); })) {
+        clear(owners, v);
+        --o->resolved;
+      }
+    }
     for (int d : problem_.sets[static_cast<std::size_t>(m)].diagonals) {
       for (int owner : endpoint_owner_[static_cast<std::size_t>(d)]) {
         if (owner < 0 || test(owners, owner)) continue;
         for (int j : model_.sets_of[static_cast<std::size_t>(owner)]) {
-          if (!formed(j, diagonals) || intersects(out->sets, conflicts_[static_cast<std::size_t>(j)])) continue;
-          set(out->sets, j);
-          take(j, diagonals, owners);
+          if (!formed(j, diagonals) || intersects(out_sets, conflicts_[static_cast<std::size_t>(j)])) continue;
+          set(out_sets, j);
+          set(owners, owner);  // j's diagonals are all in already
+          ++o->resolved;
           break;
         }
       }
     }
-    // Summed in ascending diagonal order, so equal unions give equal scores.
-    for_each_bit(diagonals, [&](int d) {
-      out->value.score += problem_.diagonals[static_cast<std::size_t>(d)].score;
-      ++out->size;
-    });
-    for (Word w : owners) out->value.resolved += std::popcount(w);
-    return out;
+    return {o, &pool_};
+  }
+
+  // The comparison of model.hpp's better() on the scores summed in ascending
+  // diagonal order: decided by the running sums when their error bounds
+  // allow, otherwise by the ordered sums themselves.
+  bool better(const State& a, const State& b) const {
+    if (a.resolved != b.resolved) return a.resolved > b.resolved;
+    auto low = [](const State& s) { return s.sum - bound(s); };
+    auto high = [](const State& s) { return s.sum + bound(s); };
+    // b.score + 1e-9 * (1 + |b.score|) for b.score in [low(b), high(b)], with its rounding.
+    const long double margin = 1 + 8 * kDoubleUnit;
+    const long double t_low = (low(b) + 1e-9L * (1 + low(b))) / margin;
+    const long double t_high = (high(b) + 1e-9L * (1 + high(b))) * margin;
+    if (low(a) > t_high) return true;
+    if (high(a) < t_low) return false;
+    return detail::better(Value{a.resolved, ordered_sum(a)}, Value{b.resolved, ordered_sum(b)});
   }
 
   std::vector<int> members(const State& s) const {
     std::vector<int> out;
-    for_each_bit(s.sets, [&](int i) { out.push_back(i); });
+    for_each_bit(sets(s), set_words_, [&](int i) { out.push_back(i); });
     return out;
   }
 
  private:
-  void take(int i, std::vector<Word>& diagonals, std::vector<Word>& owners) const {
-    for (int d : problem_.sets[static_cast<std::size_t>(i)].diagonals) set(diagonals, d);
-    set(owners, model_.owner[static_cast<std::size_t>(i)]);
+  static const Word* sets(const State& s) { return s.bits.data(); }
+  [[nodiscard]] const Word* diagonals_of(const State& s) const { return s.bits.data() + set_words_; }
+
+  void touch(int d) {
+    if (mark_[static_cast<std::size_t>(d)]) return;
+    mark_[static_cast<std::size_t>(d)] = 1;
+    touched_.push_back(d);
   }
-  bool formed(int j, const std::vector<Word>& diagonals) const {
+  void touch_owner(int v) {
+    if (owner_mark_[static_cast<std::size_t>(v)]) return;
+    owner_mark_[static_cast<std::size_t>(v)] = 1;
+    touched_owners_.push_back(v);
+  }
+  static void change_sum(State& s, double score) {
+    s.sum += score;
+    s.error += kLongUnit * std::abs(s.sum);
+  }
+  // How far the ordered double sum of s's k scores can be from s.sum: the
+  // running sum's own error plus (k - 1) u times the sum of the (non-negative)
+  // scores, with room for the rounding of this bound.
+  static long double bound(const State& s) {
+    const long double exact = std::abs(s.sum) + s.error;
+    return (s.error + static_cast<long double>(s.size) * kDoubleUnit * exact) * 1.01L + 1e-300L;
+  }
+  double ordered_sum(const State& s) const {
+    double score = 0;
+    for_each_bit(diagonals_of(s), diagonal_words_,
+                 [&](int d) { score += problem_.diagonals[static_cast<std::size_t>(d)].score; });
+    return score;
+  }
+  bool formed(int j, const Word* diagonals) const {
     const auto& d = problem_.sets[static_cast<std::size_t>(j)].diagonals;
     return std::all_of(d.begin(), d.end(), [&](int x) { return test(diagonals, x); });
   }
@@ -127,8 +286,12 @@ class Knapsack {
   const SelectionModel& model_;
   const CutProblem& problem_;
   std::size_t set_words_, diagonal_words_, owner_words_;
+  Pool pool_;
   std::vector<std::vector<Word>> conflicts_;       // per cut set: its complement
   std::vector<std::array<int, 2>> endpoint_owner_;  // per diagonal end: intolerable index or -1
+  std::vector<std::vector<int>> sets_with_;         // per diagonal: the cut sets that hold it
+  std::vector<char> mark_, owner_mark_;
+  std::vector<int> touched_, touched_owners_;
 };
 
 constexpr int kMaxSweeps = 16;
@@ -140,38 +303,39 @@ Selection select_dynamic_program(const SelectionModel& model, int capacity) {
   const int top = capacity >= 0 ? capacity : model.max_useful_capacity();
   const auto columns = static_cast<std::size_t>(top) + 1;
   Knapsack knapsack(model);
-  std::vector<StatePtr> prev(columns, knapsack.empty());
-  std::vector<StatePtr> cur(columns), added(columns);
-  std::vector<Value> settled(columns);
+  const Ref none = knapsack.empty();
+  std::vector<Ref> prev(columns, none);
+  std::vector<Ref> cur(columns), added(columns);
+  std::vector<Ref> settled(columns, none);
   for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
     for (std::size_t m = 0; m < problem.sets.size(); ++m) {
       const int k_max = static_cast<int>(problem.sets[m].diagonals.size());
       for (std::size_t j = 0; j < columns; ++j)
         added[j] = (j > 0 && prev[j] == prev[j - 1]) ? added[j - 1] : knapsack.add(prev[j], static_cast<int>(m));
       for (int n = 0; n <= top; ++n) {
-        StatePtr best = prev[static_cast<std::size_t>(n)];
+        const Ref* best = &prev[static_cast<std::size_t>(n)];
         for (int k = 0; k <= std::min(k_max, n); ++k) {
           // f = 0 when the cut set does not fit in n after the complement is removed.
-          const StatePtr& candidate = added[static_cast<std::size_t>(n - k)];
-          if (candidate->size <= n && better(candidate->value, best->value)) best = candidate;
+          const Ref& candidate = added[static_cast<std::size_t>(n - k)];
+          if (candidate->size <= n && knapsack.better(*candidate, **best)) best = &candidate;
         }
         // Fewer cuts than n is a valid choice for n too.
-        if (n > 0 && better(cur[static_cast<std::size_t>(n - 1)]->value, best->value))
-          best = cur[static_cast<std::size_t>(n - 1)];
-        cur[static_cast<std::size_t>(n)] = std::move(best);
+        if (n > 0 && knapsack.better(*cur[static_cast<std::size_t>(n - 1)], **best))
+          best = &cur[static_cast<std::size_t>(n - 1)];
+        cur[static_cast<std::size_t>(n)] = *best;
       }
       std::swap(prev, cur);
     }
     bool improved = false;
     for (std::size_t n = 0; n < columns; ++n) {
-      if (better(prev[n]->value, settled[n])) improved = true;
-      settled[n] = prev[n]->value;
+      if (knapsack.better(*prev[n], *settled[n])) improved = true;
+      settled[n] = prev[n];
     }
     if (!improved) break;
   }
   std::size_t chosen = columns - 1;
   if (capacity < 0) {
-    while (chosen > 0 && prev[chosen - 1]->value.resolved == prev[columns - 1]->value.resolved) --chosen;
+    while (chosen > 0 && prev[chosen - 1]->resolved == prev[columns - 1]->resolved) --chosen;
   }
   return evaluate(problem, knapsack.members(*prev[chosen]), static_cast<int>(chosen));
 }
