@@ -81,7 +81,7 @@ if(ALPHADECOMP_TESTS)
     if(ALPHADECOMP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       target_compile_options(${name} PRIVATE -Wno-maybe-uninitialized)
     endif()
-    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/bench)
     target_compile_definitions(${name} PRIVATE
       ALPHADECOMP_DATA_DIR="${ALPHADECOMP_DATA_DIR}"
       ALPHADECOMP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"

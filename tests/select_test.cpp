@@ -1,5 +1,6 @@
 // Section 5.3: the knapsack DP (Eqs. 4-5) and the exact GLPK program on
-// hand-made problems (Fig. 6) and on seeded random ones against brute force.
+// hand-made problems (Fig. 6) and on seeded random ones against brute force,
+// and the DP against its former route (tests/reference_routes.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,8 @@
 
 #include "alphadecomp/cuts.hpp"
 #include "alphadecomp/errors.hpp"
+#include "reference_routes.hpp"
+#include "select/model.hpp"
 
 namespace alphadecomp {
 namespace {
@@ -66,8 +69,9 @@ CutProblem figure_six() {
 // A random problem: `vertices` intolerable minima on boundary 0, outside
 // vertices on boundary 1, random incident diagonals grouped into cut sets of
 // one or two, conflicts by the Fig. 6 rule plus a few crossing-like extras.
-CutProblem random_problem(std::mt19937& rng, int vertices) {
-  std::uniform_real_distribution<double> score(0.1, 5.0);
+// Scores come from `score`; at most `max_sets` cut sets (for brute force).
+template <class Score>
+CutProblem random_problem(std::mt19937& rng, int vertices, Score&& score, std::size_t max_sets = 14) {
   std::uniform_int_distribution<int> coin(0, 99);
   CutProblem p;
   for (int i = 0; i < vertices; ++i) p.intolerable.push_back({0, i});
@@ -93,7 +97,7 @@ CutProblem random_problem(std::mt19937& rng, int vertices) {
         if (coin(rng) < 30) p.sets.push_back({v, {incident[a], incident[b]}});
     }
   }
-  if (p.sets.size() > 14) p.sets.resize(14);
+  if (p.sets.size() > max_sets) p.sets.resize(max_sets);
   p.conflicts = conflicting_cut_sets(p.diagonals, p.sets);
   for (std::size_t i = 0; i < p.sets.size(); ++i)
     for (std::size_t j = i + 1; j < p.sets.size(); ++j)
@@ -101,6 +105,11 @@ CutProblem random_problem(std::mt19937& rng, int vertices) {
   std::sort(p.conflicts.begin(), p.conflicts.end());
   p.conflicts.erase(std::unique(p.conflicts.begin(), p.conflicts.end()), p.conflicts.end());
   return p;
+}
+
+CutProblem random_problem(std::mt19937& rng, int vertices) {
+  std::uniform_real_distribution<double> uniform(0.1, 5.0);
+  return random_problem(rng, vertices, [&](std::mt19937& r) { return uniform(r); });
 }
 
 bool at_least(const Selection& a, const Selection& b) {
@@ -234,6 +243,28 @@ TEST(SelectCuts, IsDeterministic) {
     const Selection b = select_cuts(p, solver);
     EXPECT_EQ(a.sets, b.sets);
     EXPECT_EQ(a.capacity, b.capacity);
+  }
+}
+
+bool same(const Selection& a, const Selection& b) {
+  return a.sets == b.sets && a.diagonals == b.diagonals && a.resolved == b.resolved && a.objective == b.objective &&
+         a.capacity == b.capacity;
+}
+
+// The DP's states keep running sums; the table of whole states (each summed
+// afresh in diagonal order) must come out the same, also where scores tie or
+// differ by less than the comparison's tolerance.
+TEST(DynamicProgram, MatchesTheTableOfWholeStates) {
+  const double values[] = {0.5, 1.0, 1.0 + 4e-10, 1.0 + 1.2e-9, 2.0, 3.0 - 1e-9};
+  std::mt19937 rng(23);
+  for (int trial = 0; trial < 60; ++trial) {
+    const CutProblem p = random_problem(
+        rng, 4 + trial, [&](std::mt19937& r) { return values[std::uniform_int_distribution<int>(0, 5)(r)]; }, 400);
+    const detail::SelectionModel model(p);
+    for (const int capacity : {-1, 0, 1, 3, 7}) {
+      ASSERT_TRUE(same(detail::select_dynamic_program(model, capacity), reference::dp::select_dynamic_program(model, capacity)))
+          << "trial " << trial << ", capacity " << capacity;
+    }
   }
 }
 

@@ -10,6 +10,7 @@
 #include "alphadecomp/cuts.hpp"
 #include "alphadecomp/features.hpp"
 #include "alphadecomp/geometry.hpp"
+#include "cuts/edge_index.hpp"
 #include "decompose/split_exact.hpp"
 
 namespace alphadecomp::detail {
@@ -65,6 +66,8 @@ class FeatureIndex {
   // The feature index at v, or -1.
   [[nodiscard]] int at(VertexRef v) const;
   [[nodiscard]] double concavity(VertexRef v) const;
+  // Every vertex that is a minimum, with its feature, ascending.
+  [[nodiscard]] const std::map<VertexRef, int>& minima() const { return index_; }
 
  private:
   const FeatureSet* features_;
@@ -75,25 +78,30 @@ class FeatureIndex {
 // feature set (the index is built once).
 Cut scored_cut(const Shape& shape, const FeatureIndex& index, VertexRef s, VertexRef t);
 
-// proper_diagonals() one pair at a time, over one grid of P's edges built
-// once: for callers that test candidates best first and stop at the first
-// that is proper, since the test walks the whole segment through the grid.
+// proper_diagonals() one pair at a time, over one index of P's edges built
+// once (its own, or the caller's).
 class ProperDiagonals {
  public:
   explicit ProperDiagonals(const Shape& shape);
+  ProperDiagonals(const Shape& shape, const EdgeIndex& index);
   ~ProperDiagonals();
   ProperDiagonals(const ProperDiagonals&) = delete;
   ProperDiagonals& operator=(const ProperDiagonals&) = delete;
-  [[nodiscard]] bool operator()(VertexRef s, VertexRef t);
+  [[nodiscard]] bool operator()(VertexRef s, VertexRef t) const;
+  [[nodiscard]] const EdgeIndex& index() const { return *index_; }
 
  private:
-  struct Grid;
   const Shape& shape_;
-  std::unique_ptr<Grid> grid_;
+  std::unique_ptr<EdgeIndex> owned_;
+  const EdgeIndex* index_;
 };
+
+// Every vertex u of P for which vu is a proper diagonal (ProperDiagonals),
+// ascending; found by a search that reaches little more than what v sees.
+std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v);
 
 // repair_cuts() with what does not depend on v built once by the caller.
 std::vector<Cut> repair_cuts(const Shape& shape, const FeatureIndex& index, const SimplifiedPolygon& simplified,
-                             ProperDiagonals& proper, VertexRef v, int limit);
+                             const ProperDiagonals& proper, VertexRef v, int limit);
 
 }  // namespace alphadecomp::detail

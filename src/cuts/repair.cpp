@@ -14,7 +14,7 @@ namespace alphadecomp {
 namespace detail {
 
 std::vector<Cut> repair_cuts(const Shape& shape, const FeatureIndex& index, const SimplifiedPolygon& simplified,
-                             ProperDiagonals& proper, VertexRef v, int limit) {
+                             const ProperDiagonals& proper, VertexRef v, int limit) {
   std::vector<Cut> out;
   if (limit <= 0 || !corner(shape, v).reflex()) return out;
   // Whether a cut resolves v depends only on its direction, which is cheap;

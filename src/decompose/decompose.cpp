@@ -1,13 +1,16 @@
 // Section 5 end to end: P~ -> candidate cuts -> early rejection -> cut sets ->
 // selection -> Steiner cuts for the minima still reflex -> split into components.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <optional>
 
 #include "alphadecomp/cuts.hpp"
 #include "alphadecomp/decompose.hpp"
 #include "alphadecomp/errors.hpp"
 #include "decompose/split_exact.hpp"
+#include "decompose/stages.hpp"
 #include "decompose/steiner.hpp"
 
 namespace alphadecomp {
@@ -48,21 +51,20 @@ struct Fallback {
 // Each minimum in `minima` that `cuts` (and the fallback cuts found so far)
 // leave reflex gets one cut to the nearest boundary point in its reflex cone;
 // `cuts` and the earlier fallback cuts are obstacles.
-void add_fallback(const Shape& shape, const FeatureSet& features, const std::vector<VertexRef>& minima,
+void add_fallback(const detail::SteinerContext& context, const std::vector<VertexRef>& minima,
                   const std::vector<Cut>& cuts, Fallback& fb) {
+  const Shape& shape = context.shape;
   std::vector<detail::Segment> obstacles = fb.segments;
   for (const Cut& c : cuts) obstacles.emplace_back(to_grid(shape.grid, c.a), to_grid(shape.grid, c.b));
   std::vector<Cut> vertex_cuts = cuts;
   vertex_cuts.insert(vertex_cuts.end(), fb.to_vertices.begin(), fb.to_vertices.end());
-  std::optional<detail::ProperDiagonals> proper;  // built for the first minimum that needs it
   for (VertexRef v : minima) {
     const bool by_steiner = std::any_of(fb.steiner.begin(), fb.steiner.end(), [&](const auto& s) { return s.from == v; });
     if (by_steiner || resolves(shape, v, vertex_cuts)) continue;
-    const auto c = detail::steiner_cut(shape, features, v, obstacles, vertex_cuts);
+    const auto c = detail::steiner_cut(context, v, obstacles, vertex_cuts);
     if (!c) {
       // No grid point in the cone (float input): two diagonals of P may still do.
-      if (!proper) proper.emplace(shape);
-      const std::vector<Cut> set = detail::vertex_cut_set(shape, features, v, obstacles, *proper);
+      const std::vector<Cut> set = detail::vertex_cut_set(context, v, obstacles);
       if (set.empty()) {
         ++fb.unresolved;
         fb.failed.push_back(v);
@@ -81,7 +83,7 @@ void add_fallback(const Shape& shape, const FeatureSet& features, const std::vec
     obstacles.emplace_back(from, c->q);
     fb.segments.emplace_back(from, c->q);
     if (c->vertex) {
-      fb.to_vertices.push_back(make_cut(shape, features, v, *c->vertex));
+      fb.to_vertices.push_back(detail::scored_cut(shape, context.features, v, *c->vertex));
       vertex_cuts.push_back(fb.to_vertices.back());
     } else {
       fb.steiner.push_back(*c);
@@ -111,8 +113,9 @@ bool blocked(const Shape& shape, const Cut& c, const std::vector<detail::Segment
 // point in v's cone (the Steiner cut), when that cut is clear of the other
 // cuts. This lowers n by one per pair, the selection's first goal after
 // resolving every minimum. Returns the number of pairs replaced.
-int single_backups(const Shape& shape, const FeatureSet& features, const CutProblem& problem,
-                   const Selection& chosen, std::vector<Cut>& cuts, Fallback& fb) {
+int single_backups(const detail::SteinerContext& context, const CutProblem& problem, const Selection& chosen,
+                   std::vector<Cut>& cuts, Fallback& fb) {
+  const Shape& shape = context.shape;
   auto intolerable = [&](VertexRef v) {
     return std::binary_search(problem.intolerable.begin(), problem.intolerable.end(), v);
   };
@@ -137,13 +140,13 @@ int single_backups(const Shape& shape, const FeatureSet& features, const CutProb
     if (others.size() + 2 != cuts.size()) continue;  // a fallback cut blocked one of them
     std::vector<detail::Segment> obstacles = fb.segments;
     for (const Cut& c : others) obstacles.emplace_back(to_grid(shape.grid, c.a), to_grid(shape.grid, c.b));
-    const auto c = detail::steiner_cut(shape, features, set.vertex, obstacles);
+    const auto c = detail::steiner_cut(context, set.vertex, obstacles);
     if (!c) continue;
     cuts = std::move(others);
     const IPoint from = to_grid(shape.grid, shape.polygon.boundary(static_cast<std::size_t>(set.vertex.boundary))[static_cast<std::size_t>(set.vertex.index)]);
     fb.segments.emplace_back(from, c->q);
     if (c->vertex)
-      fb.to_vertices.push_back(make_cut(shape, features, set.vertex, *c->vertex));
+      fb.to_vertices.push_back(detail::scored_cut(shape, context.features, set.vertex, *c->vertex));
     else
       fb.steiner.push_back(*c);
     ++replaced;
@@ -175,16 +178,57 @@ std::vector<Cut> refined_cuts(const Shape& shape, const detail::Refinement& r, c
   return out;
 }
 
+// Charges the time since the last lap to one step of a DecomposeClock.
+class Laps {
+ public:
+  explicit Laps(detail::DecomposeClock* clock) : clock_(clock) { reset(); }
+  void lap(detail::StageTime detail::DecomposeClock::*step) {
+    if (!clock_) return;
+    const double cpu = cpu_ms();
+    const auto wall = std::chrono::steady_clock::now();
+    (clock_->*step).cpu += cpu - cpu_;
+    (clock_->*step).wall += std::chrono::duration<double, std::milli>(wall - wall_).count();
+    cpu_ = cpu;
+    wall_ = wall;
+  }
+
+ private:
+  static double cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+  }
+  void reset() {
+    if (!clock_) return;
+    cpu_ = cpu_ms();
+    wall_ = std::chrono::steady_clock::now();
+  }
+  detail::DecomposeClock* clock_;
+  double cpu_ = 0;
+  std::chrono::steady_clock::time_point wall_;
+};
+
 }  // namespace
 
 Decomposition decompose(const Shape& shape, const FeatureSet& features, const DecomposeOptions& options) {
+  return detail::decompose_timed(shape, features, options, nullptr);
+}
+
+Decomposition detail::decompose_timed(const Shape& shape, const FeatureSet& features, const DecomposeOptions& options,
+                                      DecomposeClock* clock) {
   if (!std::isfinite(options.tau) || options.tau < 0) throw InputError("tau must be a finite number >= 0");
   if (options.max_cuts < -1) throw InputError("max_cuts must be -1 (automatic) or >= 0");
+  using Clock = DecomposeClock;
+  Laps laps(clock);
   Decomposition d;
   const CandidateCuts candidates = candidate_cuts(shape, features);
+  laps.lap(&Clock::candidates);
   const Rejection rejection = early_rejection(shape, features, candidates.cuts, options.tau);
+  laps.lap(&Clock::rejection);
   const CutProblem problem = cut_problem(shape, features, rejection.kept, options.tau);
+  laps.lap(&Clock::cut_problem);
   const Selection selection = select_cuts(problem, options.solver, options.max_cuts);
+  laps.lap(&Clock::selection);
 
   std::vector<Cut> cuts;
   for (int i : selection.diagonals) cuts.push_back(problem.diagonals[static_cast<std::size_t>(i)]);
@@ -193,6 +237,7 @@ Decomposition decompose(const Shape& shape, const FeatureSet& features, const De
   d.stats.repaired = problem.repaired;
   // A fixed capacity n is the user's cut budget: the fallback adds no cuts to it.
   if (options.max_cuts < 0) {
+    const detail::SteinerContext context(shape, features);
     Fallback fb;
     CutProblem open = problem;
     Selection chosen = selection;
@@ -210,7 +255,7 @@ Decomposition decompose(const Shape& shape, const FeatureSet& features, const De
       // again around it; each round can only add minima, so a few suffice.
       for (int round = 0;; ++round) {
         fb = Fallback{};
-        add_fallback(shape, features, forced, {}, fb);
+        add_fallback(context, forced, {}, fb);
         fb.unresolved = 0;
         fb.failed.clear();
         open = problem;
@@ -227,14 +272,14 @@ Decomposition decompose(const Shape& shape, const FeatureSet& features, const De
           const Cut& c = open.diagonals[static_cast<std::size_t>(i)];
           if (!blocked(shape, c, fb.segments)) cuts.push_back(c);  // a repair cut may still cross one
         }
-        add_fallback(shape, features, still_reflex(shape, features, problem, {}), cuts, fb);
+        add_fallback(context, still_reflex(shape, features, problem, {}), cuts, fb);
         const std::size_t before = forced.size();
         for (VertexRef v : fb.failed)
           if (std::find(forced.begin(), forced.end(), v) == forced.end()) forced.push_back(v);
         if (fb.unresolved == 0 || forced.size() == before || round == 3) break;
       }
     }
-    d.stats.backups = single_backups(shape, features, open, chosen, cuts, fb);
+    d.stats.backups = single_backups(context, open, chosen, cuts, fb);
     d.stats.unresolved = fb.unresolved;
     d.stats.steiner = static_cast<int>(fb.steiner.size());
     d.stats.repaired = open.repaired;
@@ -250,7 +295,9 @@ Decomposition decompose(const Shape& shape, const FeatureSet& features, const De
   }
   std::sort(cuts.begin(), cuts.end(), canonical);
   d.cuts = std::move(cuts);
+  laps.lap(&Clock::fallback);
   d.components = split(d.refined.outer.empty() ? shape.polygon : d.refined, d.cuts);
+  laps.lap(&Clock::split);
   d.stats.candidates = candidates.candidates;
   d.stats.improper = candidates.improper;
   d.stats.rejected = rejection.rejected;

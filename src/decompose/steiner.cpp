@@ -7,10 +7,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
+#include <queue>
 #include <string>
 
 #include "alphadecomp/cuts.hpp"
+#include "cuts/horizon.hpp"
 #include "cuts/internal.hpp"
 #include "decompose/split_exact.hpp"
 
@@ -18,22 +21,6 @@ namespace alphadecomp::detail {
 namespace {
 
 namespace sx = split_detail;
-
-struct EdgeAt {
-  int boundary;
-  int index;
-  IPoint a, b;
-};
-
-std::vector<EdgeAt> edges_of(const IPolygon& p) {
-  std::vector<EdgeAt> out;
-  for (std::size_t k = 0; k < 1 + p.holes.size(); ++k) {
-    const IRing& r = k == 0 ? p.outer : p.holes[k - 1];
-    for (std::size_t i = 0; i < r.size(); ++i)
-      out.push_back({static_cast<int>(k), static_cast<int>(i), r[i], r[(i + 1) % r.size()]});
-  }
-  return out;
-}
 
 struct Near {
   double distance;
@@ -44,7 +31,7 @@ struct Near {
 // The part of edge e inside the closed cone at v from w0 counter-clockwise to
 // w1 (narrower than pi, so it is the intersection of two half-planes), and its
 // point nearest v. In doubles: the grid point chosen from it is checked exactly.
-std::optional<Near> nearest_in_cone(const IPoint& v, IVec w0, IVec w1, const EdgeAt& e, std::size_t id) {
+std::optional<Near> nearest_in_cone(const IPoint& v, IVec w0, IVec w1, const BoundaryEdge& e, std::size_t id) {
   const double ax = static_cast<double>(e.a.x - v.x), ay = static_cast<double>(e.a.y - v.y);
   const double dx = static_cast<double>(e.b.x - e.a.x), dy = static_cast<double>(e.b.y - e.a.y);
   double lo = 0, hi = 1;
@@ -66,117 +53,144 @@ std::optional<Near> nearest_in_cone(const IPoint& v, IVec w0, IVec w1, const Edg
   return Near{std::hypot(px, py), lo, hi, t, id};
 }
 
-// No obstacle meets the closed segment vq except at a shared end, and there
-// not collinearly.
+// The obstacle meets the closed segment vq other than at a shared end, or
+// there collinearly.
+bool blocks(const IPoint& v, const IPoint& q, const Segment& obstacle) {
+  const auto& [a, b] = obstacle;
+  const bool shared = a == v || b == v || a == q || b == q;
+  if (!shared) return sx::segments_meet(v, q, a, b);
+  if ((a == v && b == q) || (a == q && b == v)) return true;
+  const IPoint s = (a == v || b == v) ? v : q;
+  const IPoint u = s == v ? q : v;
+  const IPoint w = s == a ? b : a;
+  if (sx::orient(s, u, w) == 0 && dot(u - s, w - s) > 0) return true;
+  // Sharing one end, they can still meet at the other end's segment.
+  return sx::on_closed_segment(s, w, u) || sx::on_closed_segment(s, u, w);
+}
+
+// No obstacle blocks the closed segment vq.
 bool clear_of(const IPoint& v, const IPoint& q, const std::vector<Segment>& obstacles) {
-  for (const auto& [a, b] : obstacles) {
-    const bool shared = a == v || b == v || a == q || b == q;
-    if (!shared) {
-      if (sx::segments_meet(v, q, a, b)) return false;
-      continue;
-    }
-    if ((a == v && b == q) || (a == q && b == v)) return false;
-    const IPoint s = (a == v || b == v) ? v : q;
-    const IPoint u = s == v ? q : v;
-    const IPoint w = s == a ? b : a;
-    if (sx::orient(s, u, w) == 0 && dot(u - s, w - s) > 0) return false;
-    // Sharing one end, they can still meet at the other end's segment.
-    if (sx::on_closed_segment(s, w, u) || sx::on_closed_segment(s, u, w)) return false;
-  }
-  return true;
+  return std::none_of(obstacles.begin(), obstacles.end(), [&](const Segment& o) { return blocks(v, q, o); });
 }
 
 class Finder {
  public:
-  Finder(const Shape& shape, const FeatureSet& features, VertexRef v, const Corner& wedge,
-         const std::vector<Segment>& obstacles)
-      : shape_(shape), index_(features), v_(v), corner_(wedge), grid_(to_grid(shape.grid, shape.polygon)),
-        edges_(edges_of(grid_)), obstacles_(obstacles) {
-    // clear() runs for many candidate points of one apex; an edge farther
-    // from the apex than the candidate cannot meet the cut, so the edges are
-    // visited nearest first and the scan stops early.
-    // Only edges that can reach the window of accept() matter: an edge with
-    // both ends beyond one of its sides cannot meet a cut inside it. The sides
-    // are those of at_most_pi(), which lets a cut lean out by the snapping
-    // tolerance of parallel_up_to_snapping(); the margins below cover it for
-    // the longest possible cut.
-    reach_.reserve(edges_.size());
-    double longest = 0;
-    for (const EdgeAt& e : edges_) {
-      reach_.push_back(apex_distance(e));
-      longest = std::max({longest, length_of(e.a - corner_.apex), length_of(e.b - corner_.apex)});
-    }
-    const IVec w0{-corner_.in.x, -corner_.in.y};
-    const IVec w1{-corner_.out.x, -corner_.out.y};
-    const double m0 = (std::sqrt(2.0) * (length_of(w0) + longest) + 2) * (1 + 1e-9) + 1;
-    const double m1 = (std::sqrt(2.0) * (length_of(w1) + longest) + 2) * (1 + 1e-9) + 1;
-    for (std::size_t i = 0; i < edges_.size(); ++i) {
-      const IVec a = edges_[i].a - corner_.apex, b = edges_[i].b - corner_.apex;
-      const bool beyond0 = static_cast<double>(cross(w0, a)) < -m0 && static_cast<double>(cross(w0, b)) < -m0;
-      const bool beyond1 = static_cast<double>(cross(a, w1)) < -m1 && static_cast<double>(cross(b, w1)) < -m1;
-      if (!beyond0 && !beyond1) order_.push_back(i);
-    }
-    std::sort(order_.begin(), order_.end(), [&](std::size_t x, std::size_t y) { return reach_[x] < reach_[y]; });
-  }
+  Finder(const SteinerContext& context, VertexRef v, const Corner& wedge, const std::vector<Segment>& obstacles)
+      : context_(context), shape_(context.shape), edges_(context.edges.edges()), v_(v), corner_(wedge),
+        obstacles_(obstacles) {}
 
   std::optional<SteinerCut> find() {
     if (!corner_.reflex()) return std::nullopt;
     // The cone where one ray resolves v (the wedge, when cuts at v narrow it):
-  // from -in counter-clockwise to -out.
+    // from -in counter-clockwise to -out.
     const IVec w0{-corner_.in.x, -corner_.in.y};
     const IVec w1{-corner_.out.x, -corner_.out.y};
-    std::vector<Near> near;
-    for (std::size_t i = 0; i < edges_.size(); ++i) {
-      const EdgeAt& e = edges_[i];
-      if (e.a == corner_.apex || e.b == corner_.apex) continue;
-      if (auto n = nearest_in_cone(corner_.apex, w0, w1, e, i)) near.push_back(*n);
-    }
-    std::sort(near.begin(), near.end(), [](const Near& x, const Near& y) {
-      return x.distance != y.distance ? x.distance < y.distance : x.edge < y.edge;
-    });
+    // The edges that meet the cone, nearest first (ties by edge), as many as
+    // on_edge() tries: a heap of those seen, released once no edge still to
+    // come can be nearer.
     constexpr std::size_t kEdges = 64;
-    for (std::size_t i = 0; i < std::min(near.size(), kEdges); ++i)
-      if (auto c = on_edge(near[i])) return c;
+    auto later = [](const Near& x, const Near& y) {
+      return x.distance != y.distance ? x.distance > y.distance : x.edge > y.edge;
+    };
+    std::priority_queue<Near, std::vector<Near>, decltype(later)> seen(later);
+    std::size_t tried = 0;
+    std::optional<SteinerCut> found;
+    context_.edges.by_distance(
+        corner_.apex, [&](const EdgeIndex::Box& b) { return may_meet_cone(b, w0, w1); },
+        [&](int id) {
+          const BoundaryEdge& e = edges_[static_cast<std::size_t>(id)];
+          if (e.a == corner_.apex || e.b == corner_.apex) return;
+          if (auto n = nearest_in_cone(corner_.apex, w0, w1, e, static_cast<std::size_t>(id))) seen.push(*n);
+        },
+        [&](double bound) {
+          // Distances are computed from points rounded to about 2^-22 units.
+          const double below = bound * (1 - 1e-12) - 1e-5;
+          while (!seen.empty() && seen.top().distance < below && tried < kEdges) {
+            const Near n = seen.top();
+            seen.pop();
+            ++tried;
+            if ((found = on_edge(n))) return false;
+          }
+          return tried < kEdges;
+        });
+    if (found) return found;
     // The nearest point can be a vertex that the cone only grazes; rays
     // through the cone's interior hit edges away from its sides.
-    std::sort(near.begin(), near.end(), [](const Near& x, const Near& y) { return x.edge < y.edge; });
     for (const double t : {0.5, 0.25, 0.75, 0.125, 0.875, 0.375, 0.625}) {
-      if (auto hit = ray_hit(w0, w1, t, near))
+      if (auto hit = ray_hit(w0, w1, t))
         if (auto c = on_edge(*hit)) return c;
     }
     return std::nullopt;
   }
 
  private:
-  // The first edge that the ray from v in direction (1 - t) w0 + t w1 (unit
-  // vectors) meets, with the hit as the best parameter.
-  std::optional<Near> ray_hit(IVec w0, IVec w1, double t, const std::vector<Near>& near) const {
+  // Whether an edge inside the box can meet the closed cone from w0 to w1 as
+  // nearest_in_cone() computes it in doubles: false only when the whole box
+  // lies beyond one side by far more than that rounding.
+  [[nodiscard]] bool may_meet_cone(const EdgeIndex::Box& b, IVec w0, IVec w1) const {
+    const IPoint corners[4] = {{b.x0, b.y0}, {b.x1, b.y0}, {b.x0, b.y1}, {b.x1, b.y1}};
+    double reach = 0;
+    for (const IPoint& c : corners)
+      reach = std::max(reach, static_cast<double>(std::abs(c.x - corner_.apex.x) + std::abs(c.y - corner_.apex.y)));
+    auto beyond = [&](auto side, IVec w) {
+      const double margin = 1e-9 * static_cast<double>(std::abs(w.x) + std::abs(w.y)) * reach + 1;
+      return std::all_of(std::begin(corners), std::end(corners),
+                         [&](const IPoint& c) { return static_cast<double>(side(c - corner_.apex)) < -margin; });
+    };
+    return !beyond([&](IVec d) { return cross(w0, d); }, w0) && !beyond([&](IVec d) { return cross(d, w1); }, w1);
+  }
+
+  // The first edge that meets the cone and that the ray from v in direction
+  // (1 - t) w0 + t w1 (unit vectors) meets, with the hit as the best
+  // parameter; of edges hit at the same parameter, the first. The edges come
+  // nearest first: the direction is at most a unit vector, so an edge at
+  // distance d is hit at a parameter of at least d.
+  std::optional<Near> ray_hit(IVec w0, IVec w1, double t) const {
     const double l0 = std::hypot(static_cast<double>(w0.x), static_cast<double>(w0.y));
     const double l1 = std::hypot(static_cast<double>(w1.x), static_cast<double>(w1.y));
     const double rx = (1 - t) * static_cast<double>(w0.x) / l0 + t * static_cast<double>(w1.x) / l1;
     const double ry = (1 - t) * static_cast<double>(w0.y) / l0 + t * static_cast<double>(w1.y) / l1;
+    // The ray meets a box widened by a grid unit (far more than the rounding
+    // of the hits computed below).
+    auto on_ray = [&](const EdgeIndex::Box& b) {
+      double lo = 0, hi = INFINITY;
+      auto slab = [&](double o, double r, double b0, double b1) {
+        if (r == 0) return b0 - 1 <= o && o <= b1 + 1;
+        double t0 = (b0 - 1 - o) / r, t1 = (b1 + 1 - o) / r;
+        if (t0 > t1) std::swap(t0, t1);
+        lo = std::max(lo, t0), hi = std::min(hi, t1);
+        return lo <= hi;
+      };
+      return slab(static_cast<double>(corner_.apex.x), rx, static_cast<double>(b.x0), static_cast<double>(b.x1)) &&
+             slab(static_cast<double>(corner_.apex.y), ry, static_cast<double>(b.y0), static_cast<double>(b.y1));
+    };
     std::optional<Near> best;
-    double best_s = 0;
-    for (const Near& n : near) {
-      const EdgeAt& e = edges_[n.edge];
-      const double ax = static_cast<double>(e.a.x - corner_.apex.x), ay = static_cast<double>(e.a.y - corner_.apex.y);
-      const double dx = static_cast<double>(e.b.x - e.a.x), dy = static_cast<double>(e.b.y - e.a.y);
-      // v + s r = a + u d
-      const double den = rx * dy - ry * dx;
-      if (den == 0) continue;
-      const double s = (ax * dy - ay * dx) / den;
-      const double u = (ax * ry - ay * rx) / den;
-      if (s <= 0 || u < 0 || u > 1 || (best && s >= best_s)) continue;
-      best_s = s;
-      best = Near{s, n.t_lo, n.t_hi, std::clamp(u, n.t_lo, n.t_hi), n.edge};
-    }
+    context_.edges.by_distance(
+        corner_.apex, [&](const EdgeIndex::Box& b) { return on_ray(b) && may_meet_cone(b, w0, w1); },
+        [&](int id) {
+          const BoundaryEdge& e = edges_[static_cast<std::size_t>(id)];
+          if (e.a == corner_.apex || e.b == corner_.apex) return;
+          const auto n = nearest_in_cone(corner_.apex, w0, w1, e, static_cast<std::size_t>(id));
+          if (!n) return;
+          const double ax = static_cast<double>(e.a.x - corner_.apex.x), ay = static_cast<double>(e.a.y - corner_.apex.y);
+          const double dx = static_cast<double>(e.b.x - e.a.x), dy = static_cast<double>(e.b.y - e.a.y);
+          // v + s r = a + u d
+          const double den = rx * dy - ry * dx;
+          if (den == 0) return;
+          const double s = (ax * dy - ay * dx) / den;
+          const double u = (ax * ry - ay * rx) / den;
+          if (s <= 0 || u < 0 || u > 1) return;
+          if (best && (s > best->distance || (s == best->distance && n->edge > best->edge))) return;
+          best = Near{s, n->t_lo, n->t_hi, std::clamp(u, n->t_lo, n->t_hi), n->edge};
+        },
+        [&](double bound) { return !best || bound <= best->distance * (1 + 1e-9) + 1e-6; });
     return best;
   }
 
   // The grid points on the edge are a + j (b - a) / g, j = 0..g: try those in
   // the cone's part of the edge, nearest to the best parameter first.
   std::optional<SteinerCut> on_edge(const Near& n) const {
-    const EdgeAt& e = edges_[n.edge];
+    const BoundaryEdge& e = edges_[n.edge];
     const i64 g = std::gcd(std::abs(e.b.x - e.a.x), std::abs(e.b.y - e.a.y));
     if (g == 0) return std::nullopt;
     const double gd = static_cast<double>(g);
@@ -194,7 +208,7 @@ class Finder {
     return std::nullopt;
   }
 
-  std::optional<SteinerCut> accept(const EdgeAt& e, const IPoint& q, i64 j, i64 g) const {
+  std::optional<SteinerCut> accept(const BoundaryEdge& e, const IPoint& q, i64 j, i64 g) const {
     const IPoint& v = corner_.apex;
     const IVec d = q - v;
     if (!corner_.inside(d) || !at_most_pi(corner_.out, d) || !at_most_pi(d, corner_.in)) return std::nullopt;
@@ -214,83 +228,86 @@ class Finder {
     }
     if (!clear(e, q, c.vertex.has_value())) return std::nullopt;
     const double length = distance(from_grid(shape_.grid, v), from_grid(shape_.grid, q)) / shape_.diameter;
-    c.score = (index_.concavity(v_) + (c.vertex ? index_.concavity(*c.vertex) : 0.0)) / length;
+    c.score = (context_.features.concavity(v_) + (c.vertex ? context_.features.concavity(*c.vertex) : 0.0)) / length;
     return c;
   }
 
   // No boundary edge but those at v and q, and no obstacle but at a shared
   // end (and then not collinear with it), meets the closed segment vq.
-  bool clear(const EdgeAt& target, const IPoint& q, bool q_is_vertex) const {
+  bool clear(const BoundaryEdge& target, const IPoint& q, bool q_is_vertex) const {
     const IPoint& v = corner_.apex;
-    const double dx = static_cast<double>(q.x - v.x), dy = static_cast<double>(q.y - v.y);
-    const double length = std::hypot(dx, dy);
-    // Far above the rounding of a distance between grid points (< 2^29 units).
-    const double limit = length * (1 + 1e-9) + 1;
-    for (const std::size_t i : order_) {
-      if (reach_[i] > limit) break;
-      const EdgeAt& e = edges_[i];
-      if (e.a == v || e.b == v) continue;
-      if (q_is_vertex ? (e.a == q || e.b == q) : (e.boundary == target.boundary && e.index == target.index)) continue;
-      if (sx::segments_meet(v, q, e.a, e.b)) return false;
+    if (!clear_of_obstacles(v, q)) return false;
+    const bool blocked = context_.edges.any_near_segment(v, q, [&](int id) {
+      const BoundaryEdge& e = edges_[static_cast<std::size_t>(id)];
+      if (e.a == v || e.b == v) return false;
+      if (q_is_vertex ? (e.a == q || e.b == q) : (e.boundary == target.boundary && e.index == target.index)) return false;
+      return sx::segments_meet(v, q, e.a, e.b);
+    });
+    return !blocked;
+  }
+
+  // clear_of() starting with the obstacle that blocked last: the candidates
+  // of one minimum are mostly blocked by the same cut.
+  bool clear_of_obstacles(const IPoint& v, const IPoint& q) const {
+    if (hint_ < obstacles_.size() && blocks(v, q, obstacles_[hint_])) return false;
+    for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+      if (blocks(v, q, obstacles_[i])) {
+        hint_ = i;
+        return false;
+      }
     }
-    return clear_of(v, q, obstacles_);
+    return true;
   }
 
-  static double length_of(IVec d) { return std::hypot(static_cast<double>(d.x), static_cast<double>(d.y)); }
-
-  double apex_distance(const EdgeAt& e) const {
-    const double ax = static_cast<double>(e.a.x - corner_.apex.x), ay = static_cast<double>(e.a.y - corner_.apex.y);
-    const double dx = static_cast<double>(e.b.x - e.a.x), dy = static_cast<double>(e.b.y - e.a.y);
-    const double len2 = dx * dx + dy * dy;
-    const double t = len2 > 0 ? std::clamp(-(ax * dx + ay * dy) / len2, 0.0, 1.0) : 0.0;
-    return std::hypot(ax + t * dx, ay + t * dy);
-  }
-
+  const SteinerContext& context_;
   const Shape& shape_;
-  FeatureIndex index_;
+  const std::vector<BoundaryEdge>& edges_;
   VertexRef v_;
   Corner corner_;
-  IPolygon grid_;
-  std::vector<EdgeAt> edges_;
-  std::vector<double> reach_;       // per edge: its distance from the apex
-  std::vector<std::size_t> order_;  // the edges that can block a cut, by reach_, nearest first
   const std::vector<Segment>& obstacles_;
+  mutable std::size_t hint_ = 0;
 };
 
 }  // namespace
 
+SteinerContext::SteinerContext(const Shape& s, const FeatureSet& f)
+    : shape(s), features(f), edges(s), proper(s, edges) {}
+
 std::optional<SteinerCut> steiner_cut(const Shape& shape, const FeatureSet& features, VertexRef v,
                                       const std::vector<Segment>& obstacles, const std::vector<Cut>& at_v) {
-  const std::optional<Corner> wedge = reflex_wedge(shape, v, at_v);
+  const SteinerContext context(shape, features);
+  return steiner_cut(context, v, obstacles, at_v);
+}
+
+std::optional<SteinerCut> steiner_cut(const SteinerContext& context, VertexRef v, const std::vector<Segment>& obstacles,
+                                      const std::vector<Cut>& at_v) {
+  const std::optional<Corner> wedge = reflex_wedge(context.shape, v, at_v);
   if (!wedge) return std::nullopt;
-  return Finder(shape, features, v, *wedge, obstacles).find();
+  return Finder(context, v, *wedge, obstacles).find();
 }
 
 std::vector<Cut> vertex_cut_set(const Shape& shape, const FeatureSet& features, VertexRef v,
                                 const std::vector<Segment>& obstacles) {
-  ProperDiagonals proper(shape);
-  return vertex_cut_set(shape, features, v, obstacles, proper);
+  const SteinerContext context(shape, features);
+  return vertex_cut_set(context, v, obstacles);
 }
 
-std::vector<Cut> vertex_cut_set(const Shape& shape, const FeatureSet& features, VertexRef v,
-                                const std::vector<Segment>& obstacles, ProperDiagonals& proper) {
-  if (!corner(shape, v).reflex()) return {};
+namespace {
+
+// The two-diagonal fallback from the vertices v sees, as the paper's cut
+// sets would choose: the best single diagonal that resolves v, else the best
+// pair. Exact but linear in what v sees; vertex_cut_set() below finds the
+// same answer from the best candidates down and falls back on this.
+std::vector<Cut> vertex_cut_set_from_visible(const SteinerContext& context, VertexRef v,
+                                             const std::vector<Segment>& obstacles) {
+  const Shape& shape = context.shape;
   std::vector<VertexPair> pairs;
-  for (std::size_t k = 0; k < shape.polygon.boundary_count(); ++k)
-    for (std::size_t i = 0; i < shape.polygon.boundary(k).size(); ++i) {
-      const VertexRef u{static_cast<int>(k), static_cast<int>(i)};
-      if (!(u == v)) pairs.emplace_back(std::min(u, v), std::max(u, v));
-    }
+  for (const VertexRef u : visible_vertices(shape, context.proper, v)) pairs.emplace_back(std::min(u, v), std::max(u, v));
   const IPoint apex = grid_vertex(shape, v);
-  const FeatureIndex index(features);
+  const FeatureIndex& index = context.features;
   auto other = [&](const VertexPair& pair) { return pair.first == v ? pair.second : pair.first; };
-  auto usable = [&](const VertexPair& pair) {
-    return proper(pair.first, pair.second) && clear_of(apex, grid_vertex(shape, other(pair)), obstacles);
-  };
-  // Fewer cuts win, so when one diagonal alone can resolve v the answer is
-  // the best such diagonal: the pairs whose direction resolves v are tried
-  // best score first, and the costly properness test stops at the first that
-  // passes. Ties keep the first in pair order, as minimum_cut_sets() orders
+  auto usable = [&](const VertexPair& pair) { return clear_of(apex, grid_vertex(shape, other(pair)), obstacles); };
+  // Ties keep the first in pair order, as minimum_cut_sets() orders
   // single-cut sets by diagonal.
   const Corner c = corner(shape, v);
   std::vector<std::pair<Cut, VertexPair>> alone;
@@ -318,6 +335,201 @@ std::vector<Cut> vertex_cut_set(const Shape& shape, const FeatureSet& features, 
   std::vector<Cut> out;
   if (best)
     for (int d : best->diagonals) out.push_back(cuts[static_cast<std::size_t>(d)]);
+  return out;
+}
+
+// The cuts from v that may be usable, to the vertices u that want(u,
+// direction) accepts, best Eq. 3 score first, ties by u. The minima are
+// ranked up front; the other vertices score concavity(v) / length and come
+// from the edge index nearest first (boxes that keep() rejects hold no vertex
+// that want() accepts), each released once no vertex still to come can score
+// higher. A horizon of the obstacles and of the edges seen so far leaves out
+// the vertices, and the boxes, that a cut from v cannot reach unblocked.
+class BestFirst {
+ public:
+  using Keep = std::function<bool(const EdgeIndex::Box&)>;
+  using Want = std::function<bool(VertexRef, IVec)>;
+  struct Candidate {
+    Cut cut;
+    VertexRef u;
+    IVec direction;
+  };
+
+  BestFirst(const SteinerContext& context, VertexRef v, const std::vector<Segment>& obstacles, Keep keep, Want want)
+      : context_(context), v_(v), apex_(grid_vertex(context.shape, v)), keep_(std::move(keep)), want_(std::move(want)),
+        near_(context.edges, apex_), concavity_(context.features.concavity(v)), horizon_(corner(context.shape, v)) {
+    for (const auto& [a, b] : obstacles) horizon_.add(a, b);
+    for (const auto& [u, feature] : context.features.minima())
+      if (!(u == v)) offer(u);
+  }
+
+  std::optional<Candidate> next() {
+    for (;;) {
+      if (!pending_ && !done_) {
+        int first = 0, count = 0;
+        double d = 0;
+        auto keep = [&](const EdgeIndex::Box& b) { return keep_(b) && !horizon_.hides(b); };
+        if (near_.next(keep, first, count, d)) pending_ = Leaf{first, count, d};
+        else done_ = true;
+      }
+      if (!heap_.empty() && (done_ || heap_.front().cut.score > best_unseen(pending_->distance))) {
+        std::pop_heap(heap_.begin(), heap_.end(), later);
+        Candidate c = std::move(heap_.back());
+        heap_.pop_back();
+        return c;
+      }
+      if (done_) return std::nullopt;
+      const auto& edges = context_.edges.edges();
+      for (int i = pending_->first; i < pending_->first + pending_->count; ++i) {
+        const BoundaryEdge& e = edges[static_cast<std::size_t>(i)];
+        const VertexRef u{e.boundary, e.index};
+        if (!(u == v_) && context_.features.at(u) < 0) offer(u);
+        horizon_.add(e.a, e.b);
+      }
+      pending_.reset();
+    }
+  }
+
+ private:
+  struct Leaf {
+    int first, count;
+    double distance;
+  };
+  static bool later(const Candidate& a, const Candidate& b) {
+    if (a.cut.score != b.cut.score) return a.cut.score < b.cut.score;
+    return b.u < a.u;
+  }
+  void offer(VertexRef u) {
+    const IPoint q = grid_vertex(context_.shape, u);
+    const IVec d = q - apex_;
+    if (!want_(u, d) || horizon_.hides(q)) return;
+    heap_.push_back({scored_cut(context_.shape, context_.features, v_, u), u, d});
+    std::push_heap(heap_.begin(), heap_.end(), later);
+  }
+  // The highest score a vertex that is no minimum and lies at least `grid`
+  // units from v can have. Lengths are in user units, where the vertices lie
+  // exactly, so the computed length is off by a few ulps at most.
+  [[nodiscard]] double best_unseen(double grid) const {
+    const double length = grid / context_.shape.grid.scale * (1 - 1e-10);
+    if (!(length > 0)) return INFINITY;
+    return concavity_ / (length / context_.shape.diameter) * (1 + 1e-12);
+  }
+
+  const SteinerContext& context_;
+  VertexRef v_;
+  IPoint apex_;
+  Keep keep_;
+  Want want_;
+  EdgeIndex::Nearest near_;
+  double concavity_;
+  Horizon horizon_;
+  std::vector<Candidate> heap_;
+  std::optional<Leaf> pending_;
+  bool done_ = false;
+};
+
+// Directions d with at_most_pi(a, d) have cross(a, d) of at least this
+// (parallel_up_to_snapping()'s allowance) for |d| up to `reach`.
+double snap_allowance(IVec a, double reach) {
+  return std::sqrt(2.0) * (std::hypot(static_cast<double>(a.x), static_cast<double>(a.y)) + reach) + 2;
+}
+
+}  // namespace
+
+std::vector<Cut> vertex_cut_set(const SteinerContext& context, VertexRef v, const std::vector<Segment>& obstacles) {
+  const Shape& shape = context.shape;
+  const Corner c = corner(shape, v);
+  if (!c.reflex()) return {};
+  const IPoint apex = c.apex;
+  std::size_t hint = 0;
+  auto usable = [&](VertexRef u, IVec d) {
+    const IPoint q{apex.x + d.x, apex.y + d.y};
+    if (hint < obstacles.size() && blocks(apex, q, obstacles[hint])) return false;
+    for (std::size_t i = 0; i < obstacles.size(); ++i)
+      if (blocks(apex, q, obstacles[i])) {
+        hint = i;
+        return false;
+      }
+    return context.proper(std::min(u, v), std::max(u, v));
+  };
+  auto alone = [&](IVec d) { return splits_into_non_reflex(c, {d}); };
+  // Fewer cuts win, so when one diagonal alone can resolve v the answer is
+  // the best usable one whose direction does: candidates best score first,
+  // from the boxes that reach v's one-cut window.
+  auto window = [&](const EdgeIndex::Box& b) {
+    const IPoint corners[4] = {{b.x0, b.y0}, {b.x1, b.y0}, {b.x0, b.y1}, {b.x1, b.y1}};
+    double reach = 0;
+    for (const IPoint& q : corners) reach = std::max(reach, std::hypot(static_cast<double>(q.x - apex.x), static_cast<double>(q.y - apex.y)));
+    auto outside = [&](auto side, IVec ref) {
+      const double allowance = snap_allowance(ref, reach) * (1 + 1e-9) + 1;
+      return std::all_of(std::begin(corners), std::end(corners),
+                         [&](const IPoint& q) { return static_cast<double>(side(q - apex)) < -allowance; });
+    };
+    return !outside([&](IVec d) { return cross(c.out, d); }, c.out) && !outside([&](IVec d) { return cross(d, c.in); }, c.in);
+  };
+  BestFirst singles(context, v, obstacles, window, [&](VertexRef, IVec d) { return c.inside(d) && alone(d); });
+  while (auto s = singles.next())
+    if (usable(s->u, s->direction)) return {s->cut};
+
+  // Otherwise the best pair that splits v's angle into angles of at most pi
+  // (minimum_cut_sets()' pairs), ties by the pair's vertices: pairs from the
+  // best candidates down, stopping once no pair left can reach the best sum.
+  BestFirst candidates(context, v, obstacles, [](const EdgeIndex::Box&) { return true; },
+                       [&](VertexRef, IVec d) { return c.inside(d) && !alone(d); });
+  std::vector<BestFirst::Candidate> list;
+  std::vector<signed char> ok;  // per candidate: -1 untested, else usable
+  // Past this many candidates without any pair, the search is no faster than
+  // looking at everything v sees.
+  constexpr std::size_t kPatience = 4096;
+  bool found = false, patient = true;
+  auto get = [&](std::size_t i) {
+    while (list.size() <= i) {
+      if (!found && list.size() >= kPatience) return patient = false;
+      auto next = candidates.next();
+      if (!next) return false;
+      list.push_back(std::move(*next));
+      ok.push_back(-1);
+    }
+    return true;
+  };
+  auto is_usable = [&](std::size_t i) {
+    if (ok[i] < 0) ok[i] = usable(list[i].u, list[i].direction) ? 1 : 0;
+    return ok[i] == 1;
+  };
+  double best_sum = 0;
+  std::size_t best_first = 0, best_second = 0;
+  for (std::size_t i = 0; get(i) && get(i + 1); ++i) {
+    if (found && list[i].cut.score + list[i + 1].cut.score < best_sum) break;
+    if (!is_usable(i)) continue;
+    for (std::size_t j = i + 1; get(j); ++j) {
+      const double sum = list[i].cut.score + list[j].cut.score;
+      if (found && sum < best_sum) break;
+      // The two rays in the corner's counter-clockwise order (same direction: by vertex).
+      const bool i_first = c.before(list[i].direction, list[j].direction) ||
+                           (!c.before(list[j].direction, list[i].direction) && list[i].u < list[j].u);
+      const std::size_t a = i_first ? i : j, b = i_first ? j : i;
+      if (!at_most_pi(c.out, list[a].direction) || !at_most_pi(list[a].direction, list[b].direction) ||
+          !at_most_pi(list[b].direction, c.in))
+        continue;
+      const auto key = std::minmax(list[i].u, list[j].u);
+      const bool better = !found || sum > best_sum ||
+                          (sum == best_sum && key < std::minmax(list[best_first].u, list[best_second].u));
+      if (!better || !is_usable(j)) continue;
+      found = true;
+      best_sum = sum;
+      best_first = a;
+      best_second = b;
+    }
+  }
+  if (!patient) return vertex_cut_set_from_visible(context, v, obstacles);
+  if (!found) return {};
+  // minimum_cut_sets() stops pairing a ray at the first ray more than pi
+  // beyond it; up to the grid's snapping that is the same as this test,
+  // except for a pair that leans past pi, which the full search settles.
+  if (cross(list[best_first].direction, list[best_second].direction) < 0)
+    return vertex_cut_set_from_visible(context, v, obstacles);
+  std::vector<Cut> out = {list[best_first].cut, list[best_second].cut};
+  if (list[best_second].u < list[best_first].u) std::swap(out[0], out[1]);
   return out;
 }
 

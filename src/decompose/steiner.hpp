@@ -24,6 +24,18 @@ struct SteinerCut {
 
 using Segment = std::pair<IPoint, IPoint>;
 
+// What every fallback search of one decompose() shares: the minima by
+// vertex and one index of P's edges (with its properness test).
+struct SteinerContext {
+  SteinerContext(const Shape& shape, const FeatureSet& features);
+  SteinerContext(const SteinerContext&) = delete;
+  SteinerContext& operator=(const SteinerContext&) = delete;
+  const Shape& shape;
+  FeatureIndex features;
+  EdgeIndex edges;
+  ProperDiagonals proper;
+};
+
 // The cut from the reflex vertex v to the nearest point of P's boundary inside
 // v's reflex cone (the cone bounded by the extensions of v's two edges), moved
 // to a grid point on that edge, so that the one cut leaves v no reflex angle.
@@ -34,6 +46,8 @@ using Segment = std::pair<IPoint, IPoint>;
 // angle above pi that they leave.
 std::optional<SteinerCut> steiner_cut(const Shape& shape, const FeatureSet& features, VertexRef v,
                                       const std::vector<Segment>& obstacles, const std::vector<Cut>& at_v = {});
+std::optional<SteinerCut> steiner_cut(const SteinerContext& context, VertexRef v, const std::vector<Segment>& obstacles,
+                                      const std::vector<Cut>& at_v = {});
 
 // The second fallback, for a minimum whose reflex cone holds no grid point that
 // one cut can reach (arbitrary float polygons: hole2.poly): the best minimum
@@ -42,9 +56,7 @@ std::optional<SteinerCut> steiner_cut(const Shape& shape, const FeatureSet& feat
 // then the highest total Eq. 3 score. Empty when there is none.
 std::vector<Cut> vertex_cut_set(const Shape& shape, const FeatureSet& features, VertexRef v,
                                 const std::vector<Segment>& obstacles);
-// The same, with the properness test of the caller's shape built once.
-std::vector<Cut> vertex_cut_set(const Shape& shape, const FeatureSet& features, VertexRef v,
-                                const std::vector<Segment>& obstacles, ProperDiagonals& proper);
+std::vector<Cut> vertex_cut_set(const SteinerContext& context, VertexRef v, const std::vector<Segment>& obstacles);
 
 // P with the Steiner points inserted, and where every vertex of P and every
 // Steiner cut's end went.

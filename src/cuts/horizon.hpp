@@ -1,0 +1,177 @@
+// Private to Section 5's fallbacks: which vertices of P a vertex v cannot
+// see, from the segments seen so far (cuts/visibility.cpp, the two-diagonal
+// fallback in decompose/steiner.cpp).
+#pragma once
+#include <map>
+#include <vector>
+
+#include "cuts/edge_index.hpp"
+#include "cuts/internal.hpp"
+
+namespace alphadecomp::detail {
+
+// Directions from v, ordered counter-clockwise from `ref` (v's outgoing edge).
+struct Before {
+  IVec ref;
+  bool operator()(const IVec& a, const IVec& b) const { return split_detail::ccw_before(ref, a, b); }
+};
+
+// What hides what from a vertex v of P: occluders (segments that do not end
+// at v, edges of P or cuts that do not cross them) over the directions they
+// span, counter-clockwise around v within its interior angle. A vertex u or
+// a box of them is hidden when an occluder over its directions meets every
+// segment from v into it: such a segment is no proper diagonal (an edge) or
+// meets a cut (an obstacle) away from its ends.
+class Horizon {
+ public:
+  explicit Horizon(const Corner& c) : apex_(c.apex), ref_(c.out), in_(c.in), before_{c.out}, spans_(before_) {}
+
+  // The segment ab hides what lies beyond it within the directions it spans.
+  void add(const IPoint& a, const IPoint& b) {
+    if (a == apex_ || b == apex_ || split_detail::orient(a, b, apex_) == 0) return;
+    IVec s = a - apex_, t = b - apex_;
+    if (cross(s, t) < 0) std::swap(s, t);
+    const int id = static_cast<int>(occluders_.size());
+    occluders_.push_back({a, b});
+    for_clipped(s, t, [&](const IVec& lo, const IVec& hi) { cover(lo, hi, id); });
+  }
+
+  // Some occluder over u's direction meets the segment from v to u (and is
+  // not an edge at u), so u is hidden.
+  [[nodiscard]] bool hides(const IPoint& u) const {
+    const IVec d = u - apex_;
+    auto it = spans_.upper_bound(d);
+    if (it == spans_.begin()) return false;
+    --it;
+    if (before_(it->second.end, d)) return false;
+    const Occluder& o = occluders_[static_cast<std::size_t>(it->second.occluder)];
+    return !(o.a == u || o.b == u) && split_detail::segments_meet(apex_, u, o.a, o.b);
+  }
+
+  // Every vertex in the box is hidden: each direction of the box inside v's
+  // interior angle is spanned by an occluder that lies wholly between v and
+  // the box (the box is strictly beyond the occluder's line).
+  [[nodiscard]] bool hides(const EdgeIndex::Box& b) const {
+    if (b.x0 <= apex_.x && apex_.x <= b.x1 && b.y0 <= apex_.y && apex_.y <= b.y1) return false;
+    const IPoint corners[4] = {{b.x0, b.y0}, {b.x1, b.y0}, {b.x0, b.y1}, {b.x1, b.y1}};
+    // The box subtends less than pi from v: its extreme corners bound it.
+    IVec s = corners[0] - apex_, t = s;
+    for (const IPoint& c : corners) {
+      const IVec d = c - apex_;
+      if (cross(d, s) > 0) s = d;
+      if (cross(t, d) > 0) t = d;
+    }
+    bool hidden = true;
+    int budget = kBudget;
+    for_clipped(s, t, [&](const IVec& lo, const IVec& hi) {
+      if (hidden) hidden = covered(lo, hi, corners, budget);
+    });
+    return hidden;
+  }
+
+ private:
+  struct Span {
+    IVec end;
+    int occluder;
+  };
+  struct Occluder {
+    IPoint a, b;
+  };
+  static constexpr int kBudget = 32;  // occluders looked at per box before giving up
+
+  // The wedge from s counter-clockwise to t (narrower than pi) within v's
+  // interior angle [ref, in], as one or two closed spans.
+  template <class F>
+  void for_clipped(const IVec& s, const IVec& t, F&& f) const {
+    auto upto_in = [&](const IVec& x) { return before_(in_, x) ? in_ : x; };
+    if (!before_(t, s)) {
+      if (!before_(in_, s)) f(s, upto_in(t));
+      return;
+    }
+    f(ref_, upto_in(t));  // it wraps through ref
+    if (!before_(in_, s)) f(s, in_);
+  }
+
+  // Spans [lo, hi] with occluder id where it has none yet or where id lies
+  // in front of the one it has.
+  void cover(const IVec& lo, const IVec& hi, int id) {
+    IVec cursor = lo;
+    auto it = spans_.upper_bound(cursor);
+    if (it != spans_.begin() && !before_(std::prev(it)->second.end, cursor)) --it;
+    while (before_(cursor, hi)) {
+      if (it == spans_.end() || before_(hi, it->first)) {
+        spans_.emplace(cursor, Span{hi, id});
+        return;
+      }
+      if (before_(cursor, it->first)) {
+        spans_.emplace(cursor, Span{it->first, id});
+        cursor = it->first;
+      }
+      const IVec end = it->second.end;
+      const IVec top = before_(hi, end) ? hi : end;
+      if (!before_(cursor, top) || !in_front(id, it->second.occluder)) {
+        if (before_(cursor, end)) cursor = top;
+        ++it;
+        continue;
+      }
+      // id takes [cursor, top] over; the old occluder keeps the rest.
+      const int old = it->second.occluder;
+      if (before_(it->first, cursor)) {
+        it->second.end = cursor;
+        it = spans_.emplace_hint(std::next(it), cursor, Span{top, id});
+      } else {
+        it->second = Span{top, id};
+      }
+      if (before_(top, end)) spans_.emplace_hint(std::next(it), top, Span{end, old});
+      cursor = top;
+      ++it;
+    }
+  }
+
+  // Whether edge e lies in front of edge o, seen from v, where their
+  // directions overlap (edges of P do not cross).
+  [[nodiscard]] bool in_front(int e, int o) const {
+    const Occluder& a = occluders_[static_cast<std::size_t>(e)];
+    const Occluder& b = occluders_[static_cast<std::size_t>(o)];
+    auto on_side = [](i64 side, i64 ref) { return side == 0 || (side > 0) == (ref > 0); };
+    const i64 vb = split_detail::orient(b.a, b.b, apex_);
+    const bool a_near = on_side(split_detail::orient(b.a, b.b, a.a), vb) && on_side(split_detail::orient(b.a, b.b, a.b), vb);
+    const bool a_far = on_side(split_detail::orient(b.a, b.b, a.a), -vb) && on_side(split_detail::orient(b.a, b.b, a.b), -vb);
+    if (a_near != a_far) return a_near;
+    const i64 va = split_detail::orient(a.a, a.b, apex_);
+    return on_side(split_detail::orient(a.a, a.b, b.a), -va) && on_side(split_detail::orient(a.a, a.b, b.b), -va);
+  }
+
+  bool covered(const IVec& lo, const IVec& hi, const IPoint (&corners)[4], int& budget) const {
+    IVec cursor = lo;
+    auto it = spans_.upper_bound(cursor);
+    if (it == spans_.begin()) return false;
+    --it;
+    for (;;) {
+      if (it == spans_.end() || before_(cursor, it->first) || before_(it->second.end, cursor)) return false;
+      if (--budget < 0 || !beyond(it->second.occluder, corners)) return false;
+      if (!before_(it->second.end, hi)) return true;
+      cursor = it->second.end;
+      ++it;
+    }
+  }
+
+  // All four corners lie strictly on the far side of the occluder's line from v.
+  bool beyond(int id, const IPoint (&corners)[4]) const {
+    const Occluder& o = occluders_[static_cast<std::size_t>(id)];
+    const bool left = split_detail::orient(o.a, o.b, apex_) > 0;
+    for (const IPoint& c : corners) {
+      const i64 side = split_detail::orient(o.a, o.b, c);
+      if (left ? side >= 0 : side <= 0) return false;
+    }
+    return true;
+  }
+
+  IPoint apex_;
+  IVec ref_, in_;
+  Before before_;
+  std::map<IVec, Span, Before> spans_;  // disjoint closed spans by their start
+  std::vector<Occluder> occluders_;
+};
+
+}  // namespace alphadecomp::detail

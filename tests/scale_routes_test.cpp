@@ -1,0 +1,157 @@
+// The routes that make Section 5 scale against the direct routes they
+// replace (tests/reference_routes.hpp), on seeded shapes of every kind the
+// scale benchmark uses: the same answers, exactly.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "alphadecomp/cuts.hpp"
+#include "alphadecomp/features.hpp"
+#include "alphadecomp/geometry.hpp"
+#include "cuts/internal.hpp"
+#include "decompose/steiner.hpp"
+#include "reference_routes.hpp"
+#include "scale_shapes.hpp"
+#include "select/model.hpp"
+#include "test_util.hpp"
+
+namespace alphadecomp {
+namespace {
+
+// Seeded shapes of a few hundred to a few thousand vertices, with and without holes.
+std::vector<Shape> shapes() {
+  std::vector<Shape> out;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    for (const char* family : {"star", "spiral", "comb", "blob", "blob-holes"})
+      out.push_back(normalize(bench::scale_shape(family, 600 * static_cast<int>(seed), seed)));
+    Polygon p = testing::random_star(seed, 60, 40, 100);
+    p.holes.push_back({{-10, -10}, {-10, 10}, {10, 10}, {10, -10}});
+    out.push_back(normalize(p));
+  }
+  return out;
+}
+
+std::vector<VertexRef> vertices(const Shape& s) {
+  std::vector<VertexRef> out;
+  for (std::size_t k = 0; k < s.polygon.boundary_count(); ++k)
+    for (std::size_t i = 0; i < s.polygon.boundary(k).size(); ++i) out.push_back({static_cast<int>(k), static_cast<int>(i)});
+  return out;
+}
+
+TEST(VisibleVertices, AreTheVerticesThatEndAProperDiagonal) {
+  std::mt19937 rng(5);
+  for (const Shape& s : shapes()) {
+    const detail::ProperDiagonals proper(s);
+    const std::vector<VertexRef> all = vertices(s);
+    for (int trial = 0; trial < 12; ++trial) {
+      const VertexRef v = all[std::uniform_int_distribution<std::size_t>(0, all.size() - 1)(rng)];
+      std::vector<VertexRef> expected;
+      for (const VertexRef& u : all)
+        if (!(u == v) && proper(std::min(u, v), std::max(u, v))) expected.push_back(u);
+      ASSERT_EQ(detail::visible_vertices(s, proper, v), expected) << s.polygon.vertex_count() << " vertices, v " << v.boundary << "," << v.index;
+    }
+  }
+}
+
+// Random proper diagonals that do not cross one another, as the cuts in the way.
+std::vector<detail::Segment> obstacles(const Shape& s, const detail::ProperDiagonals& proper, std::mt19937& rng, int count) {
+  const std::vector<VertexRef> all = vertices(s);
+  std::vector<detail::Segment> out;
+  std::uniform_int_distribution<std::size_t> pick(0, all.size() - 1);
+  for (int tries = 0; tries < 40 * count && static_cast<int>(out.size()) < count; ++tries) {
+    const VertexRef a = all[pick(rng)], b = all[pick(rng)];
+    if (a == b || !proper(std::min(a, b), std::max(a, b))) continue;
+    const detail::Segment seg(detail::grid_vertex(s, a), detail::grid_vertex(s, b));
+    const bool crosses = std::any_of(out.begin(), out.end(), [&](const detail::Segment& o) {
+      const bool shared = o.first == seg.first || o.first == seg.second || o.second == seg.first || o.second == seg.second;
+      return !shared && split_detail::segments_meet(seg.first, seg.second, o.first, o.second);
+    });
+    if (!crosses) out.push_back(seg);
+  }
+  return out;
+}
+
+// The features of the shape at a tau low enough that many minima count.
+FeatureSet features_of(const Shape& s) { return features(s); }
+
+bool same(const std::vector<Cut>& a, const std::vector<Cut>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(a[i].from == b[i].from) || !(a[i].to == b[i].to) || a[i].score != b[i].score) return false;
+  return true;
+}
+
+TEST(VertexCutSet, MatchesTheSearchOverEveryVertex) {
+  std::mt19937 rng(11);
+  int pairs = 0, singles = 0;
+  for (const Shape& s : shapes()) {
+    const FeatureSet f = features_of(s);
+    const detail::SteinerContext context(s, f);
+    std::vector<VertexRef> reflex;
+    for (const VertexRef& v : vertices(s))
+      if (detail::corner(s, v).reflex()) reflex.push_back(v);
+    for (int trial = 0; trial < 16 && !reflex.empty(); ++trial) {
+      const VertexRef v = reflex[std::uniform_int_distribution<std::size_t>(0, reflex.size() - 1)(rng)];
+      const auto obs = obstacles(s, context.proper, rng, trial % 4 * 6);
+      const std::vector<Cut> expected = reference::steiner::vertex_cut_set(s, f, v, obs, context.proper);
+      ASSERT_TRUE(same(detail::vertex_cut_set(context, v, obs), expected)) << s.polygon.vertex_count() << " vertices";
+      (expected.size() == 2 ? pairs : singles) += expected.empty() ? 0 : 1;
+    }
+  }
+  RecordProperty("pairs", pairs);
+  RecordProperty("singles", singles);
+  EXPECT_GT(pairs, 0);
+  EXPECT_GT(singles, 0);
+}
+
+bool same(const std::optional<detail::SteinerCut>& a, const std::optional<detail::SteinerCut>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  if (!a) return true;
+  return a->from == b->from && a->boundary == b->boundary && a->edge == b->edge && a->q == b->q &&
+         a->vertex == b->vertex && a->score == b->score;
+}
+
+TEST(SteinerCut, MatchesTheScanOverEveryEdge) {
+  std::mt19937 rng(17);
+  int found = 0;
+  for (const Shape& s : shapes()) {
+    const FeatureSet f = features_of(s);
+    const detail::SteinerContext context(s, f);
+    for (const VertexRef& v : vertices(s)) {
+      if (!detail::corner(s, v).reflex() || std::uniform_int_distribution<int>(0, 9)(rng) != 0) continue;
+      const auto obs = obstacles(s, context.proper, rng, 8);
+      const auto expected = reference::steiner::steiner_cut(s, f, v, obs, {});
+      ASSERT_TRUE(same(detail::steiner_cut(context, v, obs), expected)) << s.polygon.vertex_count() << " vertices";
+      found += expected ? 1 : 0;
+    }
+  }
+  RecordProperty("steiner_cuts", found);
+  EXPECT_GT(found, 0);
+}
+
+bool same(const Selection& a, const Selection& b) {
+  return a.sets == b.sets && a.diagonals == b.diagonals && a.resolved == b.resolved && a.objective == b.objective &&
+         a.capacity == b.capacity;
+}
+
+// The DP on the problems of real shapes, at several tau (tests/select_test.cpp
+// has the random ones).
+TEST(DynamicProgram, MatchesTheTableOfWholeStatesOnShapes) {
+  // The problems of real shapes, at several tau.
+  for (const Shape& s : shapes()) {
+    const FeatureSet f = features_of(s);
+    const CandidateCuts candidates = candidate_cuts(s, f);
+    for (const double tau : {0.005, 0.02, 0.05}) {
+      const Rejection r = early_rejection(s, f, candidates.cuts, tau);
+      const CutProblem p = cut_problem(s, f, r.kept, tau);
+      const detail::SelectionModel model(p);
+      ASSERT_TRUE(same(detail::select_dynamic_program(model, -1), reference::dp::select_dynamic_program(model, -1)))
+          << s.polygon.vertex_count() << " vertices, tau " << tau;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace alphadecomp
