@@ -60,9 +60,12 @@ void for_each_bit(const Word* b, std::size_t words, F f) {
 struct State {
   int refs = 0;
   int resolved = 0;
-  int size = 0;           // |union of the sets' diagonals|
-  long double sum = 0;    // the diagonals' scores, summed in any order
-  long double error = 0;  // |sum - exact sum| is at most this
+  int size = 0;      // |union of the sets' diagonals|
+  double sum = 0;    // the diagonals' scores, summed in any order
+  double error = 0;  // |sum - exact sum| is at most this
+  // The ordered sum lies in [low, high]; the threshold that another state's
+  // ordered sum must pass to be better (model.hpp's better()) in [over_low, over_high].
+  double low = 0, high = 0, over_low = 0, over_high = 0;
   State* next_free = nullptr;
   std::vector<Word> bits;
 };
@@ -121,8 +124,23 @@ class Ref {
   Pool* pool_ = nullptr;
 };
 
-constexpr long double kDoubleUnit = std::numeric_limits<double>::epsilon() / 2;
-constexpr long double kLongUnit = std::numeric_limits<long double>::epsilon() / 2;
+constexpr double kUnit = std::numeric_limits<double>::epsilon() / 2;
+
+// Cut sets that share something (a diagonal): whether a state holds any of
+// them, by scanning a short list or by one bitset for a long one.
+struct Holders {
+  std::vector<int> ids;
+  std::vector<Word> bits;
+  void index(std::size_t words) {
+    if (ids.size() <= 2 * words) return;
+    bits.assign(words, 0);
+    for (int j : ids) set(bits.data(), j);
+  }
+  [[nodiscard]] bool any_in(const Word* sets) const {
+    if (!bits.empty()) return intersects(sets, bits);
+    return std::any_of(ids.begin(), ids.end(), [&](int j) { return test(sets, j); });
+  }
+};
 
 class Knapsack {
  public:
@@ -134,8 +152,9 @@ class Knapsack {
         sets_with_(problem_.diagonals.size()), mark_(problem_.diagonals.size(), 0), owner_mark_(problem_.intolerable.size(), 0) {
     for (std::size_t i = 0; i < problem_.sets.size(); ++i) {
       for (int j : model_.conflicts[i]) set(conflicts_[i].data(), j);
-      for (int d : problem_.sets[i].diagonals) sets_with_[static_cast<std::size_t>(d)].push_back(static_cast<int>(i));
+      for (int d : problem_.sets[i].diagonals) sets_with_[static_cast<std::size_t>(d)].ids.push_back(static_cast<int>(i));
     }
+    for (Holders& h : sets_with_) h.index(set_words_);
     for (std::size_t d = 0; d < problem_.diagonals.size(); ++d) {
       const Cut& c = problem_.diagonals[d];
       const VertexRef ends[2] = {c.from, c.to};
@@ -153,6 +172,7 @@ class Knapsack {
     std::fill(s->bits.begin(), s->bits.end(), 0);
     s->resolved = s->size = 0;
     s->sum = s->error = 0;
+    settle(*s);
     return {s, &pool_};
   }
 
@@ -195,8 +215,7 @@ class Knapsack {
     }
     for (int d : touched_) {
       mark_[static_cast<std::size_t>(d)] = 0;
-      const auto& with = sets_with_[static_cast<std::size_t>(d)];
-      if (std::none_of(with.begin(), with.end(), [&](int j) { return test(out_sets, j); })) {
+      if (!sets_with_[static_cast<std::size_t>(d)].any_in(out_sets)) {
         clear(diagonals, d);
         --o->size;
         change_sum(*o, -problem_.diagonals[static_cast<std::size_t>(d)].score);
@@ -222,6 +241,7 @@ class Knapsack {
         }
       }
     }
+    settle(*o);
     return {o, &pool_};
   }
 
@@ -229,15 +249,10 @@ class Knapsack {
   // diagonal order: decided by the running sums when their error bounds
   // allow, otherwise by the ordered sums themselves.
   bool better(const State& a, const State& b) const {
+    if (&a == &b) return false;
     if (a.resolved != b.resolved) return a.resolved > b.resolved;
-    auto low = [](const State& s) { return s.sum - bound(s); };
-    auto high = [](const State& s) { return s.sum + bound(s); };
-    // b.score + 1e-9 * (1 + |b.score|) for b.score in [low(b), high(b)], with its rounding.
-    const long double margin = 1 + 8 * kDoubleUnit;
-    const long double t_low = (low(b) + 1e-9L * (1 + low(b))) / margin;
-    const long double t_high = (high(b) + 1e-9L * (1 + high(b))) * margin;
-    if (low(a) > t_high) return true;
-    if (high(a) < t_low) return false;
+    if (a.low > b.over_high) return true;
+    if (a.high < b.over_low) return false;
     return detail::better(Value{a.resolved, ordered_sum(a)}, Value{b.resolved, ordered_sum(b)});
   }
 
@@ -263,14 +278,21 @@ class Knapsack {
   }
   static void change_sum(State& s, double score) {
     s.sum += score;
-    s.error += kLongUnit * std::abs(s.sum);
+    s.error += 2 * kUnit * std::abs(s.sum);
   }
-  // How far the ordered double sum of s's k scores can be from s.sum: the
-  // running sum's own error plus (k - 1) u times the sum of the (non-negative)
-  // scores, with room for the rounding of this bound.
-  static long double bound(const State& s) {
-    const long double exact = std::abs(s.sum) + s.error;
-    return (s.error + static_cast<long double>(s.size) * kDoubleUnit * exact) * 1.01L + 1e-300L;
+  // The ordered double sum of s's k scores is within the running sum's own
+  // error plus (k - 1) u times the sum of the (non-negative) scores of s.sum;
+  // twice that leaves room for the rounding of these bounds. Then the
+  // threshold b.score + 1e-9 * (1 + |b.score|), which grows with b.score,
+  // at both ends, with room for its rounding.
+  static void settle(State& s) {
+    const double exact = std::abs(s.sum) + s.error;
+    const double bound = 2 * (s.error + static_cast<double>(s.size) * kUnit * exact) * 1.01 + 1e-300;
+    s.low = s.sum - bound;
+    s.high = s.sum + bound;
+    const double over_low = s.low + 1e-9 * (1 + s.low), over_high = s.high + 1e-9 * (1 + s.high);
+    s.over_low = over_low - 1e-12 * std::abs(over_low);
+    s.over_high = over_high + 1e-12 * std::abs(over_high);
   }
   double ordered_sum(const State& s) const {
     double score = 0;
@@ -289,7 +311,7 @@ class Knapsack {
   Pool pool_;
   std::vector<std::vector<Word>> conflicts_;       // per cut set: its complement
   std::vector<std::array<int, 2>> endpoint_owner_;  // per diagonal end: intolerable index or -1
-  std::vector<std::vector<int>> sets_with_;         // per diagonal: the cut sets that hold it
+  std::vector<Holders> sets_with_;                  // per diagonal: the cut sets that hold it
   std::vector<char> mark_, owner_mark_;
   std::vector<int> touched_, touched_owners_;
 };
