@@ -3,6 +3,8 @@
 // fallback in decompose/steiner.cpp).
 #pragma once
 #include <map>
+#include <memory>
+#include <memory_resource>
 #include <vector>
 
 #include "cuts/edge_index.hpp"
@@ -10,10 +12,18 @@
 
 namespace alphadecomp::detail {
 
-// Directions from v, ordered counter-clockwise from `ref` (v's outgoing edge).
+// A direction from v with its half-turn class about `ref` (v's outgoing
+// edge), so that the counter-clockwise order from ref (split_detail's
+// ccw_before()) takes one cross product.
+struct Dir {
+  IVec d;
+  int half = 0;
+};
 struct Before {
-  IVec ref;
-  bool operator()(const IVec& a, const IVec& b) const { return split_detail::ccw_before(ref, a, b); }
+  bool operator()(const Dir& a, const Dir& b) const {
+    if (a.half != b.half) return a.half < b.half;
+    return cross(a.d, b.d) > 0;
+  }
 };
 
 // What hides what from a vertex v of P: occluders (segments that do not end
@@ -24,7 +34,9 @@ struct Before {
 // meets a cut (an obstacle) away from its ends.
 class Horizon {
  public:
-  explicit Horizon(const Corner& c) : apex_(c.apex), ref_(c.out), in_(c.in), before_{c.out}, spans_(before_) {}
+  explicit Horizon(const Corner& c)
+      : apex_(c.apex), ref_{c.out, 0}, in_(dir(c.in)), pool_(std::make_unique<std::pmr::unsynchronized_pool_resource>()),
+        spans_(before_, pool_.get()) {}
 
   // The segment ab hides what lies beyond it within the directions it spans.
   void add(const IPoint& a, const IPoint& b) {
@@ -33,13 +45,13 @@ class Horizon {
     if (cross(s, t) < 0) std::swap(s, t);
     const int id = static_cast<int>(occluders_.size());
     occluders_.push_back({a, b});
-    for_clipped(s, t, [&](const IVec& lo, const IVec& hi) { cover(lo, hi, id); });
+    for_clipped(dir(s), dir(t), [&](const Dir& lo, const Dir& hi) { cover(lo, hi, id); });
   }
 
   // Some occluder over u's direction meets the segment from v to u (and is
   // not an edge at u), so u is hidden.
   [[nodiscard]] bool hides(const IPoint& u) const {
-    const IVec d = u - apex_;
+    const Dir d = dir(u - apex_);
     auto it = spans_.upper_bound(d);
     if (it == spans_.begin()) return false;
     --it;
@@ -63,7 +75,7 @@ class Horizon {
     }
     bool hidden = true;
     int budget = kBudget;
-    for_clipped(s, t, [&](const IVec& lo, const IVec& hi) {
+    for_clipped(dir(s), dir(t), [&](const Dir& lo, const Dir& hi) {
       if (hidden) hidden = covered(lo, hi, corners, budget);
     });
     return hidden;
@@ -71,7 +83,7 @@ class Horizon {
 
  private:
   struct Span {
-    IVec end;
+    Dir end;
     int occluder;
   };
   struct Occluder {
@@ -81,9 +93,11 @@ class Horizon {
 
   // The wedge from s counter-clockwise to t (narrower than pi) within v's
   // interior angle [ref, in], as one or two closed spans.
+  [[nodiscard]] Dir dir(const IVec& d) const { return {d, split_detail::half_turn_class(ref_.d, d)}; }
+
   template <class F>
-  void for_clipped(const IVec& s, const IVec& t, F&& f) const {
-    auto upto_in = [&](const IVec& x) { return before_(in_, x) ? in_ : x; };
+  void for_clipped(const Dir& s, const Dir& t, F&& f) const {
+    auto upto_in = [&](const Dir& x) { return before_(in_, x) ? in_ : x; };
     if (!before_(t, s)) {
       if (!before_(in_, s)) f(s, upto_in(t));
       return;
@@ -94,8 +108,8 @@ class Horizon {
 
   // Spans [lo, hi] with occluder id where it has none yet or where id lies
   // in front of the one it has.
-  void cover(const IVec& lo, const IVec& hi, int id) {
-    IVec cursor = lo;
+  void cover(const Dir& lo, const Dir& hi, int id) {
+    Dir cursor = lo;
     auto it = spans_.upper_bound(cursor);
     if (it != spans_.begin() && !before_(std::prev(it)->second.end, cursor)) --it;
     while (before_(cursor, hi)) {
@@ -107,8 +121,8 @@ class Horizon {
         spans_.emplace(cursor, Span{it->first, id});
         cursor = it->first;
       }
-      const IVec end = it->second.end;
-      const IVec top = before_(hi, end) ? hi : end;
+      const Dir end = it->second.end;
+      const Dir top = before_(hi, end) ? hi : end;
       if (!before_(cursor, top) || !in_front(id, it->second.occluder)) {
         if (before_(cursor, end)) cursor = top;
         ++it;
@@ -142,8 +156,8 @@ class Horizon {
     return on_side(split_detail::orient(a.a, a.b, b.a), -va) && on_side(split_detail::orient(a.a, a.b, b.b), -va);
   }
 
-  bool covered(const IVec& lo, const IVec& hi, const IPoint (&corners)[4], int& budget) const {
-    IVec cursor = lo;
+  bool covered(const Dir& lo, const Dir& hi, const IPoint (&corners)[4], int& budget) const {
+    Dir cursor = lo;
     auto it = spans_.upper_bound(cursor);
     if (it == spans_.begin()) return false;
     --it;
@@ -168,9 +182,11 @@ class Horizon {
   }
 
   IPoint apex_;
-  IVec ref_, in_;
+  Dir ref_, in_;
   Before before_;
-  std::map<IVec, Span, Before> spans_;  // disjoint closed spans by their start
+  // The spans come and go by the thousand per search: their nodes are pooled.
+  std::unique_ptr<std::pmr::unsynchronized_pool_resource> pool_;
+  std::pmr::map<Dir, Span, Before> spans_;  // disjoint closed spans by their start
   std::vector<Occluder> occluders_;
 };
 

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <numbers>
 #include <numeric>
 #include <queue>
 #include <string>
@@ -428,6 +430,43 @@ class BestFirst {
   bool done_ = false;
 };
 
+// The squared distance from v beyond which every vertex in v's one-cut
+// window lies behind one obstacle; the largest integer when none shows it.
+// The window's directions d, |d| = L, have at_most_pi(out, d) and
+// at_most_pi(d, in): up to the snapping allowance (parallel_up_to_snapping())
+// they lie in the cone from -in to -out, widened on each side by at most
+// asin((sqrt 2 (|e| + L) + 2) / (|e| L)) for that side's edge e, which
+// shrinks as L grows. An obstacle whose directions from v hold that widened
+// cone for L = R, the distance of its farther end, crosses every ray of the
+// window within R: a vertex in the window farther than R sees the obstacle
+// cross its cut from v, away from both ends (neither end can be v, nor that
+// vertex). Angles in doubles with a margin far above their rounding.
+std::int64_t window_blocked_beyond(const Corner& c, const std::vector<Segment>& obstacles) {
+  std::int64_t best = std::numeric_limits<std::int64_t>::max();
+  const IVec base{-c.in.x, -c.in.y};
+  auto angle = [&](IVec d) { return std::atan2(static_cast<double>(cross(base, d)), static_cast<double>(dot(base, d))); };
+  auto length = [](IVec d) { return std::hypot(static_cast<double>(d.x), static_cast<double>(d.y)); };
+  const double omega = angle({-c.out.x, -c.out.y});
+  const double l_out = length(c.out), l_in = length(c.in);
+  constexpr double kMargin = 1e-9;
+  for (const auto& [a, b] : obstacles) {
+    if (a == c.apex || b == c.apex || sx::orient(a, b, c.apex) == 0) continue;
+    const IVec da = a - c.apex, db = b - c.apex;
+    const std::int64_t r2 = std::max(dot(da, da), dot(db, db));
+    if (r2 >= best) continue;
+    const double r = std::sqrt(static_cast<double>(r2)) * (1 - 1e-12);
+    const double s_out = std::sqrt(2.0) / r + std::sqrt(2.0) / l_out + 2 / (l_out * r);
+    const double s_in = std::sqrt(2.0) / r + std::sqrt(2.0) / l_in + 2 / (l_in * r);
+    if (!(s_out < 1 && s_in < 1)) continue;
+    const double widen_out = std::asin(s_out) * (1 + 1e-9), widen_in = std::asin(s_in) * (1 + 1e-9);
+    if (omega + widen_out + kMargin >= std::numbers::pi || widen_in + kMargin >= std::numbers::pi - omega) continue;
+    const double alpha = angle(da), beta = angle(db);
+    if (std::abs(alpha - beta) >= std::numbers::pi - kMargin) continue;
+    if (std::min(alpha, beta) < -widen_in - kMargin && std::max(alpha, beta) > omega + widen_out + kMargin) best = r2;
+  }
+  return best;
+}
+
 // Directions d with at_most_pi(a, d) have cross(a, d) of at least this
 // (parallel_up_to_snapping()'s allowance) for |d| up to `reach`.
 double snap_allowance(IVec a, double reach) {
@@ -452,7 +491,8 @@ std::vector<Cut> vertex_cut_set(const SteinerContext& context, VertexRef v, cons
       }
     return context.proper(std::min(u, v), std::max(u, v));
   };
-  auto alone = [&](IVec d) { return splits_into_non_reflex(c, {d}); };
+  // splits_into_non_reflex(c, {d}), without building the list.
+  auto alone = [&](IVec d) { return at_most_pi(c.out, d) && at_most_pi(d, c.in); };
   // Fewer cuts win, so when one diagonal alone can resolve v the answer is
   // the best usable one whose direction does: candidates best score first,
   // from the boxes that reach v's one-cut window.
@@ -467,7 +507,16 @@ std::vector<Cut> vertex_cut_set(const SteinerContext& context, VertexRef v, cons
     };
     return !outside([&](IVec d) { return cross(c.out, d); }, c.out) && !outside([&](IVec d) { return cross(d, c.in); }, c.in);
   };
-  BestFirst singles(context, v, obstacles, window, [&](VertexRef, IVec d) { return c.inside(d) && alone(d); });
+  const std::int64_t reach2 = window_blocked_beyond(c, obstacles);
+  const double reach = std::sqrt(static_cast<double>(reach2)) * (1 + 1e-9) + 1;
+  auto near_window = [&](const EdgeIndex::Box& b) {
+    const double dx = static_cast<double>(std::max({b.x0 - apex.x, apex.x - b.x1, std::int64_t{0}}));
+    const double dy = static_cast<double>(std::max({b.y0 - apex.y, apex.y - b.y1, std::int64_t{0}}));
+    return std::hypot(dx, dy) <= reach && window(b);
+  };
+  BestFirst singles(context, v, obstacles, near_window, [&](VertexRef, IVec d) {
+    return dot(d, d) <= reach2 && c.inside(d) && alone(d);
+  });
   while (auto s = singles.next())
     if (usable(s->u, s->direction)) return {s->cut};
 
