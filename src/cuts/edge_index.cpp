@@ -34,6 +34,8 @@ EdgeIndex::EdgeIndex(const IPolygon& p) {
   build();
 }
 
+EdgeIndex::EdgeIndex(std::vector<BoundaryEdge> edges) : edges_(std::move(edges)) { build(); }
+
 void EdgeIndex::build() {
   if (edges_.empty()) return;
   // Leaves: runs of consecutive edges of one boundary.

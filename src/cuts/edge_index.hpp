@@ -29,9 +29,23 @@ class EdgeIndex {
  public:
   explicit EdgeIndex(const IPolygon& p);
   explicit EdgeIndex(const Shape& shape);
+  // Any segments; a leaf holds a run of consecutive ones with one `boundary`.
+  explicit EdgeIndex(std::vector<BoundaryEdge> edges);
 
   // Every edge, boundary by boundary in order: an edge's id is its place here.
   [[nodiscard]] const std::vector<BoundaryEdge>& edges() const { return edges_; }
+
+  // Calls f(id) for every edge that may meet the horizontal ray from q to
+  // the right (all that do, and maybe others).
+  template <class F>
+  void along_ray(const IPoint& q, F&& f) const {
+    if (nodes_.empty()) return;
+    const IPoint far{std::max(q.x, nodes_[static_cast<std::size_t>(root_)].box.x1) + 1, q.y};
+    any_near_segment(q, far, [&](int id) {
+      f(id);
+      return false;
+    });
+  }
 
   // Calls f(id) for every edge whose box the closed segment pq meets (and
   // maybe others), until f returns true; returns whether it did.

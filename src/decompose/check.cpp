@@ -15,6 +15,7 @@
 #include <unordered_set>
 
 #include "alphadecomp/decompose.hpp"
+#include "cuts/edge_index.hpp"
 #include "decompose/split_exact.hpp"
 
 namespace alphadecomp {
@@ -45,13 +46,15 @@ struct EdgeHash {
   std::size_t operator()(const Edge& e) const { return PointHash()(e.a) * 31 + PointHash()(e.b); }
 };
 
-// P on its grid, with each grid point mapped back to the vertex of P there.
+// P on its grid, with each grid point mapped back to the vertex of P there,
+// and an index of P's edges.
 struct Context {
   const Shape& shape;
   IPolygon p;
   std::unordered_map<IPoint, VertexRef, PointHash> vertex_at;
+  detail::EdgeIndex edges;
 
-  explicit Context(const Shape& s) : shape(s), p(to_grid(s.grid, s.polygon)) {
+  explicit Context(const Shape& s) : shape(s), p(to_grid(s.grid, s.polygon)), edges(p) {
     for (std::size_t k = 0; k < s.polygon.boundary_count(); ++k) {
       const IRing& r = ring(k);
       for (std::size_t i = 0; i < r.size(); ++i) vertex_at.emplace(r[i], VertexRef{static_cast<int>(k), static_cast<int>(i)});
@@ -94,18 +97,19 @@ std::string check_cut(const Context& c, const Cut& cut, std::size_t i) {
   const IPoint b = c.pos(cut.to);
   if (!c.enters_p(cut.from, b)) return label + " leaves P at its end " + name(cut.from) + " " + at(cut.a);
   if (!c.enters_p(cut.to, a)) return label + " leaves P at its end " + name(cut.to) + " " + at(cut.b);
-  for (std::size_t k = 0; k < c.shape.polygon.boundary_count(); ++k) {
-    const IRing& r = c.ring(k);
-    for (std::size_t j = 0; j < r.size(); ++j) {
-      const IPoint& p = r[j];
-      const IPoint& q = r[(j + 1) % r.size()];
-      // Edges at the cut's ends meet it only there, given that it enters P.
-      if (p == a || p == b || q == a || q == b) continue;
-      if (segments_meet(a, b, p, q)) {
-        return label + " " + at(cut.a) + " - " + at(cut.b) + " crosses the boundary of P at edge (" +
-               std::to_string(k) + ", " + std::to_string(j) + ")";
-      }
-    }
+  // The first edge of P (boundary by boundary) that meets the cut. Edges at
+  // the cut's ends meet it only there, given that it enters P.
+  int first = -1;
+  c.edges.any_near_segment(a, b, [&](int id) {
+    const detail::BoundaryEdge& e = c.edges.edges()[static_cast<std::size_t>(id)];
+    if (e.a == a || e.b == a || e.a == b || e.b == b) return false;
+    if ((first < 0 || id < first) && segments_meet(a, b, e.a, e.b)) first = id;
+    return false;
+  });
+  if (first >= 0) {
+    const detail::BoundaryEdge& e = c.edges.edges()[static_cast<std::size_t>(first)];
+    return label + " " + at(cut.a) + " - " + at(cut.b) + " crosses the boundary of P at edge (" +
+           std::to_string(e.boundary) + ", " + std::to_string(e.index) + ")";
   }
   return "";
 }
@@ -195,9 +199,45 @@ std::string check_ring_shape(const IRing& r, const std::string& label, const Con
   return "";
 }
 
-std::string check_crossings(const IPolygon& g, const std::string& label, const Context& c,
-                            const std::unordered_set<Edge, EdgeHash>& cut_edges) {
-  for (const auto& [e, f] : crossing_edges(g, std::numeric_limits<std::size_t>::max())) {
+// crossing_edges() of g, through g's edge index: every pair of edges that
+// meet other than where adjacent edges share their vertex (there only when
+// they fold back onto each other), sorted.
+std::vector<std::pair<EdgeRef, EdgeRef>> crossing_pairs(const IPolygon& g, const detail::EdgeIndex& index) {
+  std::vector<std::pair<EdgeRef, EdgeRef>> out;
+  const auto& edges = index.edges();
+  if (edges.size() < 2) return out;
+  auto adjacent = [&](const detail::BoundaryEdge& e, const detail::BoundaryEdge& f) {
+    if (e.boundary != f.boundary) return false;
+    const int n = static_cast<int>(ring_of(g, e.boundary).size());
+    const int d = (e.index - f.index + n) % n;
+    return d == 1 || d == n - 1;
+  };
+  auto folds_back = [](const detail::BoundaryEdge& e, const detail::BoundaryEdge& f) {
+    const detail::BoundaryEdge& first = e.b == f.a ? e : f;
+    const detail::BoundaryEdge& second = e.b == f.a ? f : e;
+    if (orient(first.a, first.b, second.b) != 0) return false;
+    return dot(second.b - first.b, first.a - first.b) > 0;
+  };
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const detail::BoundaryEdge& e = edges[i];
+    index.any_near_segment(e.a, e.b, [&](int id) {
+      if (static_cast<std::size_t>(id) <= i) return false;
+      const detail::BoundaryEdge& f = edges[static_cast<std::size_t>(id)];
+      if (adjacent(e, f) ? folds_back(e, f) : segments_meet(e.a, e.b, f.a, f.b))
+        out.emplace_back(EdgeRef{e.boundary, e.index}, EdgeRef{f.boundary, f.index});
+      return false;
+    });
+  }
+  std::sort(out.begin(), out.end(), [](const auto& u, const auto& v) {
+    return std::tie(u.first.boundary, u.first.index, u.second.boundary, u.second.index) <
+           std::tie(v.first.boundary, v.first.index, v.second.boundary, v.second.index);
+  });
+  return out;
+}
+
+std::string check_crossings(const IPolygon& g, const detail::EdgeIndex& index, const std::string& label,
+                            const Context& c, const std::unordered_set<Edge, EdgeHash>& cut_edges) {
+  for (const auto& [e, f] : crossing_pairs(g, index)) {
     const IRing& re = ring_of(g, e.boundary);
     const IRing& rf = ring_of(g, f.boundary);
     const IPoint ea = re[e.index], eb = re[(e.index + 1) % re.size()];
@@ -245,18 +285,34 @@ std::string check_touching(const IPolygon& g, const std::string& label, const Co
   return "";
 }
 
-std::string check_holes_inside(const IPolygon& g, const std::string& label) {
+// Each hole's first vertex lies inside the outer ring and in no other hole:
+// locate_ring() and inside_ring() on the rings whose edges a ray from it
+// crosses (through the component's edge index), the first offender in order.
+std::string check_holes_inside(const IPolygon& g, const detail::EdgeIndex& index, const std::string& label) {
   std::vector<Box> boxes;
   for (const IRing& h : g.holes) boxes.push_back(box_of(h));
+  std::vector<int> crossed;
   for (std::size_t h = 0; h < g.holes.size(); ++h) {
     const IPoint& q = g.holes[h][0];
-    if (locate_ring(g.outer, q) != 1) return label + ": hole " + std::to_string(h) + " is not inside its outer ring";
-    for (std::size_t o = 0; o < g.holes.size(); ++o) {
+    bool on_outer = false;
+    crossed.clear();
+    index.along_ray(q, [&](int id) {
+      const detail::BoundaryEdge& e = index.edges()[static_cast<std::size_t>(id)];
+      if (e.boundary == 0 && on_closed_segment(e.a, e.b, q)) on_outer = true;
+      if ((e.a.y > q.y) != (e.b.y > q.y) && (orient(e.a, e.b, q) > 0) == (e.b.y > e.a.y)) crossed.push_back(e.boundary);
+    });
+    std::sort(crossed.begin(), crossed.end());
+    auto odd = [&](int k) {
+      const auto range = std::equal_range(crossed.begin(), crossed.end(), k);
+      return (range.second - range.first) % 2 == 1;
+    };
+    if (on_outer || !odd(0)) return label + ": hole " + std::to_string(h) + " is not inside its outer ring";
+    for (auto it = crossed.begin(); it != crossed.end(); it = std::upper_bound(it, crossed.end(), *it)) {
+      const auto o = static_cast<std::size_t>(*it - 1);
+      if (*it == 0 || o == h) continue;
       const Box& b = boxes[o];
-      if (o == h || q.x < b.x0 || q.x > b.x1 || q.y < b.y0 || q.y > b.y1) continue;
-      if (inside_ring(g.holes[o], q)) {
-        return label + ": hole " + std::to_string(h) + " lies inside hole " + std::to_string(o);
-      }
+      if (q.x < b.x0 || q.x > b.x1 || q.y < b.y0 || q.y > b.y1 || !odd(*it)) continue;
+      return label + ": hole " + std::to_string(h) + " lies inside hole " + std::to_string(o);
     }
   }
   return "";
@@ -288,9 +344,10 @@ std::string check_component(const Context& c, const Polygon& comp, std::size_t c
     if (k == 0 && a2 <= 0) return ring + " is not counter-clockwise";
     if (k > 0 && a2 >= 0) return ring + " is not clockwise";
   }
-  if (std::string e = check_crossings(g, label, c, cut_edges); !e.empty()) return e;
+  const detail::EdgeIndex index(g);
+  if (std::string e = check_crossings(g, index, label, c, cut_edges); !e.empty()) return e;
   if (std::string e = check_touching(g, label, c); !e.empty()) return e;
-  return check_holes_inside(g, label);
+  return check_holes_inside(g, index, label);
 }
 
 // ---------------------------------------------------------------- tiling
@@ -506,20 +563,35 @@ std::string check_counts(const Context& c, const Decomposition& d) {
 // The first visit of v at which a component keeps v reflex (angle above pi),
 // or -1. A straight angle counts as resolved, as in resolves() and is_reflex():
 // on pixel boundaries the natural cut continues an edge of a 270-degree corner.
-int unresolved_at(const std::vector<IPolygon>& grids, const IPoint& v) {
-  for (std::size_t ci = 0; ci < grids.size(); ++ci) {
+// `visits` lists every grid point's visits (component, ring, index) in order.
+struct Visit3 {
+  std::size_t component;
+  int ring;
+  std::size_t index;
+};
+using Visits = std::unordered_map<IPoint, std::vector<Visit3>, PointHash>;
+
+Visits visits_of(const std::vector<IPolygon>& grids) {
+  Visits out;
+  for (std::size_t ci = 0; ci < grids.size(); ++ci)
     for (int k = 0; k < static_cast<int>(1 + grids[ci].holes.size()); ++k) {
       const IRing& r = ring_of(grids[ci], k);
-      const std::size_t n = r.size();
-      for (std::size_t i = 0; i < n; ++i) {
-        if (r[i] != v) continue;
-        const IPoint& a = r[(i + n - 1) % n];
-        const IPoint& b = r[(i + 1) % n];
-        // Straight up to the grid's rounding is resolved, as in the cut stage's at_most_pi().
-        const bool straight = split_detail::dot(v - a, b - v) > 0 && split_detail::parallel_up_to_snapping(v - a, b - v);
-        if (orient(a, v, b) < 0 && !straight) return static_cast<int>(ci);
-      }
+      for (std::size_t i = 0; i < r.size(); ++i) out[r[i]].push_back({ci, k, i});
     }
+  return out;
+}
+
+int unresolved_at(const std::vector<IPolygon>& grids, const Visits& visits, const IPoint& v) {
+  const auto it = visits.find(v);
+  if (it == visits.end()) return -1;
+  for (const Visit3& at : it->second) {
+    const IRing& r = ring_of(grids[at.component], at.ring);
+    const std::size_t n = r.size(), i = at.index;
+    const IPoint& a = r[(i + n - 1) % n];
+    const IPoint& b = r[(i + 1) % n];
+    // Straight up to the grid's rounding is resolved, as in the cut stage's at_most_pi().
+    const bool straight = split_detail::dot(v - a, b - v) > 0 && split_detail::parallel_up_to_snapping(v - a, b - v);
+    if (orient(a, v, b) < 0 && !straight) return static_cast<int>(at.component);
   }
   return -1;
 }
@@ -528,13 +600,14 @@ std::string check_minima(const Context& c, const FeatureSet& features, const Dec
                          const DecomposeOptions& options, const std::vector<IPolygon>& grids) {
   std::string first;
   int unresolved = 0;
+  const Visits visits = visits_of(grids);
   for (std::size_t i = 0; i < features.features.size(); ++i) {
     const Feature& f = features.features[i];
     if (!(f.concavity > options.tau)) continue;
     if (!c.has(f.vertex)) return "feature " + std::to_string(i) + " names vertex " + name(f.vertex) + ", which P does not have";
     const IPoint v = c.pos(f.vertex);
     if (orient(c.pos(c.prev(f.vertex)), v, c.pos(c.next(f.vertex))) >= 0) continue;
-    const int comp = unresolved_at(grids, v);
+    const int comp = unresolved_at(grids, visits, v);
     if (comp < 0) continue;
     if (unresolved++ == 0) {
       first = "intolerable pocket minimum " + name(f.vertex) + " at " + at(c.point(f.vertex)) + " (concavity " +
@@ -553,10 +626,23 @@ std::string check_cuts(const Context& c, const std::vector<Cut>& cuts) {
   for (std::size_t i = 0; i < cuts.size(); ++i) {
     if (std::string e = check_cut(c, cuts[i], i); !e.empty()) return e;
   }
+  // Only cuts that share a point can fail check_cut_pair(): for each cut the
+  // first later one that does, through an index of the cuts.
+  std::vector<detail::BoundaryEdge> segments;
+  for (std::size_t i = 0; i < cuts.size(); ++i)
+    segments.push_back({static_cast<int>(i), 0, c.pos(cuts[i].from), c.pos(cuts[i].to)});
+  const detail::EdgeIndex index(std::move(segments));
   for (std::size_t i = 0; i < cuts.size(); ++i) {
-    for (std::size_t j = i + 1; j < cuts.size(); ++j) {
-      if (std::string e = check_cut_pair(c, cuts, i, j); !e.empty()) return e;
-    }
+    std::size_t first = cuts.size();
+    std::string problem;
+    const detail::BoundaryEdge& s = index.edges()[i];
+    index.any_near_segment(s.a, s.b, [&](int id) {
+      const auto j = static_cast<std::size_t>(id);
+      if (j <= i || j >= first) return false;
+      if (std::string e = check_cut_pair(c, cuts, i, j); !e.empty()) first = j, problem = std::move(e);
+      return false;
+    });
+    if (!problem.empty()) return problem;
   }
   return "";
 }

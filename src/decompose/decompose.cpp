@@ -253,6 +253,9 @@ Decomposition detail::decompose_timed(const Shape& shape, const FeatureSet& feat
       // closed off by the chosen cuts (fly-1). It then joins the minima whose
       // fallback cut is placed before the selection, and the selection is run
       // again around it; each round can only add minima, so a few suffice.
+      std::vector<std::size_t> last_kept;
+      CutProblem last_open;
+      Selection last_chosen;
       for (int round = 0;; ++round) {
         fb = Fallback{};
         add_fallback(context, forced, {}, fb);
@@ -262,10 +265,28 @@ Decomposition detail::decompose_timed(const Shape& shape, const FeatureSet& feat
         chosen = selection;
         if (!fb.segments.empty()) {
           std::vector<Cut> kept;
-          for (const Cut& c : rejection.kept)
-            if (!blocked(shape, c, fb.segments)) kept.push_back(c);
-          open = cut_problem(shape, features, kept, options.tau);
-          chosen = select_cuts(open, options.solver, options.max_cuts);
+          std::vector<std::size_t> which;
+          for (std::size_t i = 0; i < rejection.kept.size(); ++i)
+            if (!blocked(shape, rejection.kept[i], fb.segments)) {
+              kept.push_back(rejection.kept[i]);
+              which.push_back(i);
+            }
+          // The problem and its selection depend only on the candidates
+          // kept: a round that blocks the same ones as an earlier round (or
+          // none) has them already.
+          if (which.size() == rejection.kept.size()) {
+            open = problem;
+            chosen = selection;
+          } else if (which == last_kept) {
+            open = last_open;
+            chosen = last_chosen;
+          } else {
+            open = cut_problem(shape, features, kept, options.tau);
+            chosen = select_cuts(open, options.solver, options.max_cuts);
+            last_kept = std::move(which);
+            last_open = open;
+            last_chosen = chosen;
+          }
         }
         cuts.clear();
         for (int i : chosen.diagonals) {

@@ -14,6 +14,7 @@
 
 #include "alphadecomp/decompose.hpp"
 #include "alphadecomp/errors.hpp"
+#include "cuts/edge_index.hpp"
 #include "decompose/split_exact.hpp"
 
 namespace alphadecomp {
@@ -323,13 +324,34 @@ std::vector<Polygon> split(const Polygon& p, const std::vector<Cut>& cuts) {
     index_of[component_faces[c]] = static_cast<int>(c);
   }
   // Faces of one group never nest inside each other, and those of different
-  // groups that contain the hole nest in a chain: keep the innermost.
+  // groups that contain the hole nest in a chain: keep the innermost. The
+  // faces around q are those an odd number of whose edges a ray from q to
+  // the right crosses (inside_ring()'s count), found through an index.
+  std::vector<detail::BoundaryEdge> face_edges;
+  for (int c : component_faces) {
+    const IRing& r = rings[static_cast<std::size_t>(c)];
+    for (std::size_t i = 0; i < r.size(); ++i)
+      face_edges.push_back({c, static_cast<int>(i), r[i], r[(i + 1) % r.size()]});
+  }
+  const detail::EdgeIndex index(std::move(face_edges));
+  std::vector<int> around;
   for (int h : hole_faces) {
     const int g = face_group(h);
     const IPoint q = t.pos[lowest[g]];
+    around.clear();
+    index.along_ray(q, [&](int id) {
+      const detail::BoundaryEdge& e = index.edges()[static_cast<std::size_t>(id)];
+      if ((e.a.y > q.y) != (e.b.y > q.y) && (orient(e.a, e.b, q) > 0) == (e.b.y > e.a.y)) around.push_back(e.boundary);
+    });
+    std::sort(around.begin(), around.end());
     int best = -1;
-    for (int c : component_faces) {
-      if (face_group(c) == g || !boxes[c].contains(q) || !inside_ring(rings[c], q)) continue;
+    for (std::size_t i = 0; i < around.size();) {
+      const int c = around[i];
+      std::size_t j = i;
+      while (j < around.size() && around[j] == c) ++j;
+      const bool inside = (j - i) % 2 == 1;
+      i = j;
+      if (!inside || face_group(c) == g || !boxes[c].contains(q)) continue;
       if (best < 0 || inside_ring(rings[best], rings[c][0])) best = c;
     }
     if (best < 0) throw GeometryError("split: a hole lies in no component", g);
