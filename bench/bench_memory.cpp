@@ -9,75 +9,18 @@
 // Each run reports vertices, peak_bytes (the largest amount of live heap
 // during normalize + decompose, counted by this program's operator new) and
 // bytes_per_vertex. Linear memory shows as a flat bytes_per_vertex column.
-// Allocations made with malloc inside C libraries (GLPK, only used by
-// --solver exact) are not counted; the default pipeline allocates through new.
+// The heap is counted by bench/heap_counter.hpp.
 #include <benchmark/benchmark.h>
-#include <malloc.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
-#include <new>
 #include <numbers>
 #include <vector>
 
 #include "alphadecomp/alphadecomp.hpp"
 #include "alphadecomp/trace.hpp"
 #include "bench_shapes.hpp"
-
-namespace {
-
-std::atomic<std::int64_t> g_live{0};
-std::atomic<std::int64_t> g_peak{0};
-
-void note_alloc(void* p) {
-  if (!p) return;
-  const auto size = static_cast<std::int64_t>(malloc_usable_size(p));
-  const std::int64_t now = g_live.fetch_add(size, std::memory_order_relaxed) + size;
-  std::int64_t peak = g_peak.load(std::memory_order_relaxed);
-  while (now > peak && !g_peak.compare_exchange_weak(peak, now, std::memory_order_relaxed)) {
-  }
-}
-
-void note_free(void* p) {
-  if (p) g_live.fetch_sub(static_cast<std::int64_t>(malloc_usable_size(p)), std::memory_order_relaxed);
-}
-
-void* counted_new(std::size_t n) {
-  void* p = std::malloc(n == 0 ? 1 : n);
-  if (!p) throw std::bad_alloc();
-  note_alloc(p);
-  return p;
-}
-
-void* counted_new_aligned(std::size_t n, std::align_val_t al) {
-  const auto a = static_cast<std::size_t>(al);
-  void* p = std::aligned_alloc(a, (n + a - 1) / a * a);
-  if (!p) throw std::bad_alloc();
-  note_alloc(p);
-  return p;
-}
-
-void counted_delete(void* p) noexcept {
-  note_free(p);
-  std::free(p);
-}
-
-}  // namespace
-
-void* operator new(std::size_t n) { return counted_new(n); }
-void* operator new[](std::size_t n) { return counted_new(n); }
-void* operator new(std::size_t n, std::align_val_t a) { return counted_new_aligned(n, a); }
-void* operator new[](std::size_t n, std::align_val_t a) { return counted_new_aligned(n, a); }
-void operator delete(void* p) noexcept { counted_delete(p); }
-void operator delete[](void* p) noexcept { counted_delete(p); }
-void operator delete(void* p, std::size_t) noexcept { counted_delete(p); }
-void operator delete[](void* p, std::size_t) noexcept { counted_delete(p); }
-void operator delete(void* p, std::align_val_t) noexcept { counted_delete(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { counted_delete(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { counted_delete(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { counted_delete(p); }
+#include "heap_counter.hpp"
 
 namespace {
 using namespace alphadecomp;
@@ -115,12 +58,11 @@ void measure(benchmark::State& state, const Polygon& input) {
   std::size_t vertices = 0;
   std::int64_t peak = 0;
   for (auto _ : state) {
-    const std::int64_t base = g_live.load();
-    g_peak.store(base);
+    const std::int64_t base = bench::reset_heap_peak();
     Shape shape = normalize(input);
     Result r = decompose(shape, Options{});
     benchmark::DoNotOptimize(r);
-    peak = g_peak.load() - base;
+    peak = bench::g_peak_heap.load() - base;
     vertices = shape.polygon.vertex_count();
   }
   state.counters["vertices"] = static_cast<double>(vertices);
