@@ -17,10 +17,11 @@ namespace alphadecomp {
 struct ExploreOptions {
   FeatureOptions features;    // the alpha samples: the same ones the decompositions use
   DecomposeOptions decompose; // solver and max_cuts; tau is where the tau slider starts
-  // The smallest tau stop, fraction of D. Below about 0.005 every pixel
-  // staircase notch is intolerable and the knapsack grows to hundreds of cut
-  // sets (minutes per decomposition), so the slider starts at 0.01.
-  double tau_min = 0.01;
+  // The smallest tau stop, fraction of D. At 0.002 most pixel staircase
+  // notches of a traced image are intolerable and the knapsack holds hundreds
+  // of cut sets; the DP's bitset states keep that to a fraction of a second
+  // (octopus-1: 757 cut sets, 10k conflicts).
+  double tau_min = 0.002;
   int max_taus = 12;          // at most this many tau stops (the largest concavities win); each is a decompose()
   int max_alpha_views = 48;   // at most this many alpha samples are drawn (evenly picked)
   std::string title;          // plain text; names the input in the page and its downloads
