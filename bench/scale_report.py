@@ -144,6 +144,7 @@ def growth(stages):
 def plot(stages, path):
     import matplotlib
     matplotlib.use("Agg")
+    matplotlib.rcParams["svg.fonttype"] = "none"  # text as text: a smaller file
     import matplotlib.pyplot as plt
 
     fams = families(stages)
