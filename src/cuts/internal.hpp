@@ -48,8 +48,8 @@ inline bool at_most_pi(IVec a, IVec b) {
 }
 
 // Whether directions sorted in the corner's order split it into angles of at
-// most pi, so that no reflex angle is left (docs/notes/cuts.md: why a straight
-// angle counts as resolved).
+// most pi, so that no reflex angle is left (docs/algorithm.md §Resolved angle:
+// why a straight angle counts as resolved).
 bool splits_into_non_reflex(const Corner& c, const std::vector<IVec>& sorted_directions);
 
 // The angle at v above pi that P's edges and the given cuts at v leave (cuts

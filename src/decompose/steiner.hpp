@@ -1,6 +1,6 @@
 // The Steiner fallback of decompose(): a cut from an intolerable pocket minimum
 // to a point on an edge of P, for minima that no vertex-to-vertex cut set
-// resolves (docs/notes/steiner.md).
+// resolves (docs/algorithm.md §Steiner cuts).
 #pragma once
 #include <optional>
 #include <utility>

@@ -1,5 +1,5 @@
 // Tracing a binary image along pixel edges (crack following). Foreground is
-// 8-connected, background 4-connected; see docs/notes/trace.md for the rule at
+// 8-connected, background 4-connected; see docs/algorithm.md §Tracing for the rule at
 // diagonal pinches that keeps every polygon simple with its area exact.
 #include <algorithm>
 #include <bit>

@@ -17,7 +17,7 @@
 // original sites and falls back to exact arithmetic as before.
 //
 // Each formula is derived in the comment above its function (notes in
-// docs/notes/medial.md). Of the two candidate circles, the one meant follows
+// docs/algorithm.md §Circle events). Of the two candidate circles, the one meant follows
 // Boost's conventions: the three sites are consecutive arcs of the beach
 // line, segment_index / point_index say where the segment(s) or the point
 // stood in that order (index 2 flips the choice), and a segment site's
@@ -232,7 +232,7 @@ struct LocalFramePredicates : bd::voronoi_predicates<CTT> {
       const Approx s = sqrt(px * px + py * py);
       const Approx sum = e1 + e2, de = e1 - e2, prod = e1 * e2;
       const Approx far = sum + s * sqrt(prod);
-      // Which root: see docs/notes/medial.md (checked against Boost's exact
+      // Which root: see docs/algorithm.md §Circle events (checked against Boost's exact
       // functor on every event of the MPEG-7 set).
       const bool larger = (point_index == 2) == (det.v < 0);
       // s1 on both lines (e_1 = e_2 = 0): the circle of radius 0 at s1.
@@ -262,7 +262,7 @@ struct LocalFramePredicates : bd::voronoi_predicates<CTT> {
       const Approx r = (e1 + e2) * exact(0.5);
       const Approx m = (e2 - e1) * exact(0.5);
       Approx tau = sqrt(e1 * e2);
-      // Which side: see docs/notes/medial.md.
+      // Which side: see docs/algorithm.md §Circle events.
       if (point_index == 2) tau = -tau;
       const Approx x = n1x * m - tau * n1y;
       const Approx y = n1y * m + tau * n1x;
