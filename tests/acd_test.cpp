@@ -426,11 +426,7 @@ TEST(AcdCli, DecomposeWithMethodAcd) {
 
 TEST(AcdData, EveryMpeg7ShapeWithinTau) {
   ALPHADECOMP_REQUIRE_DATA("mpeg7");
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(data_path_)) {
-    if (e.path().extension() == ".gif") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
+  const auto files = files_in(data_path_, ".gif");
   ASSERT_GE(files.size(), 1400u);
   for (const auto& f : files) expect_valid_acd(f, with_tau(0.05));
 }
@@ -460,15 +456,9 @@ TEST(AcdData, ShortestPathAndHybridWithinTauOnMpeg7AndAcd2d) {
   const std::filesystem::path root = ::alphadecomp::testing::data_dir();
   if (root.empty() || !std::filesystem::is_directory(root / "mpeg7") || !std::filesystem::is_directory(root / "acd2d"))
     GTEST_SKIP() << "shared data (mpeg7, acd2d) not found in " << root;
-  std::vector<std::filesystem::path> gifs;
-  for (const auto& e : std::filesystem::directory_iterator(root / "mpeg7"))
-    if (e.path().extension() == ".gif") gifs.push_back(e.path());
-  std::sort(gifs.begin(), gifs.end());
+  const auto gifs = files_in(root / "mpeg7", ".gif");
   for (std::size_t i = 0; i < gifs.size(); i += 7) files.push_back(gifs[i]);
-  std::vector<std::filesystem::path> polys;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(root / "acd2d"))
-    if (e.path().extension() == ".poly") polys.push_back(e.path());
-  std::sort(polys.begin(), polys.end());
+  const auto polys = files_under(root / "acd2d", ".poly");
   files.insert(files.end(), polys.begin(), polys.end());
   ASSERT_GE(files.size(), 250u);
   for (const AcdMeasure m : {AcdMeasure::ShortestPath, AcdMeasure::Hybrid}) {

@@ -95,11 +95,7 @@ Ring star(std::mt19937& rng, int n, double r0, double r1) {
 
 TEST(BridgesCrossCheck, First200Mpeg7Silhouettes) {
   ALPHADECOMP_REQUIRE_DATA("mpeg7");
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(data_path_)) {
-    if (entry.path().extension() == ".gif") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
+  auto files = ::alphadecomp::testing::files_in(data_path_, ".gif");
   ASSERT_GE(files.size(), 200u);
   files.resize(200);
   int failures = 0;

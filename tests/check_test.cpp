@@ -248,11 +248,7 @@ TEST(CheckProperty, EveryOneVertexMutationOfARandomStarDecompositionIsRejected) 
 // The whole pipeline on small real polygons: its output passes the checker.
 TEST(CheckData, DecompositionsOfAcd2dPolygonsPass) {
   ALPHADECOMP_REQUIRE_DATA("acd2d");
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(data_path_)) {
-    if (e.path().extension() == ".poly") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
+  const auto files = files_in(data_path_, ".poly");
   int checked = 0;
   for (const auto& file : files) {
     const PolygonSet set = load(file.string());

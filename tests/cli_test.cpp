@@ -280,10 +280,9 @@ TEST(Cli, BatchStreamsInlineGeometryAndPaths) {
 TEST(Cli, InfoOnEveryAcd2dPolygon) {
   ALPHADECOMP_REQUIRE_DATA("acd2d");
   int n = 0;
-  for (const auto& e : fs::recursive_directory_iterator(data_path_)) {
-    if (e.path().extension() != ".poly") continue;
-    const CliRun r = run_cli("info " + e.path().string());
-    EXPECT_EQ(r.code, 0) << e.path() << ": " << r.out;
+  for (const fs::path& f : alphadecomp::testing::files_under(data_path_, ".poly")) {
+    const CliRun r = run_cli("info " + f.string());
+    EXPECT_EQ(r.code, 0) << f << ": " << r.out;
     if (r.code == 0) expect_schema(r.out, "info.schema.json");
     ++n;
   }

@@ -23,13 +23,7 @@ std::size_t decompose_and_check(const Shape& shape, const std::string& name, int
   return r.decomposition.components.size();
 }
 
-std::vector<fs::path> files_under(const fs::path& dir, const std::string& ext) {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file() && e.path().extension() == ext) out.push_back(e.path());
-  std::sort(out.begin(), out.end());
-  return out;
-}
+using ::alphadecomp::testing::files_under;
 }  // namespace
 
 TEST(DecomposeData, EveryBuiltInShape) {

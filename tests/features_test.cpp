@@ -491,10 +491,7 @@ TEST(FeaturesEngine, HoleMinimaDieWhenTheHoleFills) {
 }
 
 std::vector<std::filesystem::path> mpeg7_sample(const std::filesystem::path& dir, int every) {
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir))
-    if (e.path().extension() == ".gif") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  const auto files = testing::files_in(dir, ".gif");
   std::vector<std::filesystem::path> out;
   for (std::size_t i = 0; i < files.size(); i += every) out.push_back(files[i]);
   return out;

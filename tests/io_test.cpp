@@ -543,10 +543,7 @@ TEST(IoRingLocator, DegenerateRingsAreSafe) {
 
 TEST(IoRealData, EveryAcd2dPolyLoads) {
   ALPHADECOMP_REQUIRE_DATA("acd2d");
-  std::vector<fs::path> files;
-  for (const auto& e : fs::recursive_directory_iterator(data_path_))
-    if (e.path().extension() == ".poly") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  const auto files = testing::files_under(data_path_, ".poly");
   EXPECT_EQ(files.size(), 54u);
   for (const fs::path& f : files) {
     SCOPED_TRACE(f.string());
@@ -589,11 +586,10 @@ TEST(IoRealData, FormatDescriptionItselfParses) {
 TEST(IoRealData, EveryShapeStructureOutlineLoads) {
   ALPHADECOMP_REQUIRE_DATA("shape-structure/Shapes");
   std::size_t count = 0;
-  for (const auto& e : fs::directory_iterator(data_path_)) {
-    if (e.path().extension() != ".json") continue;
-    SCOPED_TRACE(e.path().string());
+  for (const fs::path& f : testing::files_in(data_path_, ".json")) {
+    SCOPED_TRACE(f.string());
     PolygonSet s;
-    ASSERT_NO_THROW(s = load(e.path().string()));
+    ASSERT_NO_THROW(s = load(f.string()));
     ASSERT_EQ(s.size(), 1u);
     EXPECT_GE(s[0].outer.size(), 100u);
     EXPECT_NE(s[0].outer.front(), s[0].outer.back());

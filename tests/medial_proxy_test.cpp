@@ -60,13 +60,7 @@ std::vector<double> samples(double alpha_min, int steps) {
   return alpha_samples(o);
 }
 
-std::vector<std::filesystem::path> files_in(const std::filesystem::path& dir, const std::string& ext) {
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
-    if (e.path().extension() == ext) files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
+using ::alphadecomp::testing::files_under;
 
 // A random blob of pixels: a union of discs, some of them cut out again, so
 // that the tracing has staircases, narrow slits and holes.
@@ -92,7 +86,7 @@ Shape random_blob(unsigned seed) {
 
 TEST(MedialProxy, SameBridgesAsFullDiagramOnMpeg7) {
   ALPHADECOMP_REQUIRE_DATA("mpeg7");
-  const auto files = files_in(data_path_, ".gif");
+  const auto files = files_under(data_path_, ".gif");
   int used = 0, shapes = 0;
   for (std::size_t i = 0; i < files.size(); i += 7) {
     const Shape s = normalize(trace(read_image(files[i].string())));
@@ -107,7 +101,7 @@ TEST(MedialProxy, SameBridgesAsFullDiagramOnMpeg7) {
 TEST(MedialProxy, SameBridgesAsFullDiagramOnTracings) {
   ALPHADECOMP_REQUIRE_DATA("mpeg7-tracings");
   int used = 0, shapes = 0;
-  for (const auto& file : files_in(data_path_, ".poly")) {
+  for (const auto& file : files_under(data_path_, ".poly")) {
     const Shape s = normalize(load(file.string()).front());
     ASSERT_EQ(same_as_full(s, samples(0.05, 8), medial::kProxyMaxShare, &used), "") << file;
     ++shapes;
@@ -120,7 +114,7 @@ TEST(MedialProxy, SameBridgesAsFullDiagramOnTracings) {
 TEST(MedialProxy, SameBridgesAsFullDiagramOnAcd2dPolygonsWhenForced) {
   ALPHADECOMP_REQUIRE_DATA("acd2d");
   int used = 0;
-  for (const auto& file : files_in(data_path_, ".poly")) {
+  for (const auto& file : files_under(data_path_, ".poly")) {
     PolygonSet set;
     try {
       set = load(file.string());

@@ -399,10 +399,7 @@ TEST(Medial, MatchesConvolutionEngineOnHandMadeShapes) {
 }
 
 std::vector<std::filesystem::path> first_mpeg7(const std::filesystem::path& dir, std::size_t count) {
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir))
-    if (e.path().extension() == ".gif") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  auto files = testing::files_in(dir, ".gif");
   if (files.size() > count) files.resize(count);
   return files;
 }

@@ -450,9 +450,8 @@ std::vector<std::filesystem::path> regression_files() {
   const auto dir = testing::test_data() / "regress";
   std::vector<std::filesystem::path> files;
   if (std::filesystem::is_directory(dir))
-    for (const auto& e : std::filesystem::directory_iterator(dir))
-      if (e.is_regular_file() && e.path().filename() != "README.md") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+    for (const auto& f : testing::files_in(dir))
+      if (f.filename() != "README.md") files.push_back(f);
   return files;
 }
 

@@ -230,11 +230,7 @@ TEST(Split, RejectsCutsThatAreNotProperDiagonals) {
 // split always passes the checker, and loses the tiling without a component.
 TEST(SplitData, RandomCutsOnAcd2dPolygonsPassTheChecker) {
   ALPHADECOMP_REQUIRE_DATA("acd2d");
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(data_path_)) {
-    if (e.path().extension() == ".poly") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
+  const auto files = files_in(data_path_, ".poly");
   ASSERT_FALSE(files.empty());
   std::mt19937 rng(2012);
   int shapes = 0, joined_holes = 0, total_cuts = 0, split_apart = 0;

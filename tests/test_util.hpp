@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "alphadecomp/geometry.hpp"
 
@@ -28,6 +30,30 @@ inline std::filesystem::path data_dir() {
 }
 
 inline std::filesystem::path test_data() { return ALPHADECOMP_TEST_DATA; }
+
+namespace detail {
+template <class Iterator>
+std::vector<std::filesystem::path> sorted_files(const std::filesystem::path& dir, const std::string& ext) {
+  std::vector<std::filesystem::path> out;
+  for (const auto& e : Iterator(dir))
+    if (e.is_regular_file() && (ext.empty() || e.path().extension() == ext)) out.push_back(e.path());
+  // Sorted, because directory order differs between file systems and a test's
+  // order (and its sample of every n-th file) must not.
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}  // namespace detail
+
+// The regular files directly in `dir` whose name ends in `ext` (all when `ext`
+// is empty), sorted.
+inline std::vector<std::filesystem::path> files_in(const std::filesystem::path& dir, const std::string& ext = "") {
+  return detail::sorted_files<std::filesystem::directory_iterator>(dir, ext);
+}
+
+// The same, in `dir` and all its subfolders.
+inline std::vector<std::filesystem::path> files_under(const std::filesystem::path& dir, const std::string& ext = "") {
+  return detail::sorted_files<std::filesystem::recursive_directory_iterator>(dir, ext);
+}
 
 // A star of n vertices at radii drawn uniformly from [r0, r1]: simple, and
 // with about half of its vertices reflex, a hard case for every stage.

@@ -564,11 +564,7 @@ TEST(ReadImage, ErrorsNameTheFile) {
 
 TEST(TraceMpeg7, AllSilhouettesAreExactAndSimple) {
   ALPHADECOMP_REQUIRE_DATA("mpeg7");
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(data_path_)) {
-    if (e.path().extension() == ".gif") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
+  const auto files = ad::testing::files_in(data_path_, ".gif");
   ASSERT_EQ(files.size(), 1400u);
   std::map<std::string, std::pair<std::size_t, std::size_t>> per_class;  // vertices, shapes
   std::size_t total_vertices = 0;
