@@ -36,9 +36,6 @@ std::vector<VertexPair> cdt_diagonals(const Shape& shape, const SimplifiedPolygo
 // Exact on shape.grid; a uniform grid of P's edges keeps it near-linear.
 std::vector<char> proper_diagonals(const Shape& shape, const std::vector<VertexPair>& pairs);
 
-// Concavity (fraction of D) of a vertex of P: the feature's, 0 for a non-minimum.
-double vertex_concavity(const FeatureSet& features, VertexRef v);
-
 // Eq. 3: (concavity(s) + concavity(t)) / l, l in units of D.
 Cut make_cut(const Shape& shape, const FeatureSet& features, VertexRef s, VertexRef t);
 

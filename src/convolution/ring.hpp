@@ -103,7 +103,6 @@ struct LocalRing {
   [[nodiscard]] int size() const { return static_cast<int>(v.size()); }
   [[nodiscard]] int next(int i) const { return i + 1 == size() ? 0 : i + 1; }
   [[nodiscard]] int prev(int i) const { return i == 0 ? size() - 1 : i - 1; }
-  [[nodiscard]] double edge_distance(Point p, int j) const { return segment_distance(p, v[j], v[next(j)]); }
   [[nodiscard]] double edge_distance2(Point p, int j) const { return segment_distance2(p, v[j], v[next(j)]); }
 };
 

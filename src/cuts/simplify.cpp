@@ -69,10 +69,6 @@ SimplifiedPolygon simplified_polygon(const Shape& shape, const FeatureSet& featu
   return s;
 }
 
-double vertex_concavity(const FeatureSet& features, VertexRef v) {
-  return detail::FeatureIndex(features).concavity(v);
-}
-
 Cut make_cut(const Shape& shape, const FeatureSet& features, VertexRef s, VertexRef t) {
   detail::grid_vertex(shape, s);
   detail::grid_vertex(shape, t);
