@@ -1,3 +1,7 @@
+// `alphadecomp batch`: options to BatchOptions, then run_batch() with one
+// callback that takes each shape's JSON line, CSV row and SVG as it is
+// delivered (in input order); the files are committed whole at the end, also
+// after Ctrl-C, so that they always hold complete lines for the shapes done.
 #include <unistd.h>
 
 #include <chrono>
@@ -15,6 +19,8 @@
 namespace alphadecomp::cli {
 namespace {
 
+// Ctrl-C stops starting new shapes instead of killing the process, so that
+// the outputs written so far are whole and the summary says how far it got.
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted.store(true); }
 

@@ -1,3 +1,6 @@
+// `alphadecomp eval`: the methods (alpha with each preset, acd) and the
+// baselines scored on a split of the 2D Shape Structure Dataset with
+// gt_eval.py's definitions; one JSON report, an optional table and gallery.
 #include <algorithm>
 #include <iostream>
 

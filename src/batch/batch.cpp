@@ -1,3 +1,8 @@
+// Many shapes through the pipeline on a pool of threads. Each shape is a
+// pure run of the library (load, normalise, decompose, report), so the
+// threads share nothing but the queue; results are handed back in input
+// order, so that the JSONL, the CSV and the gallery are byte-identical for
+// any number of jobs.
 #include "alphadecomp/batch.hpp"
 
 #include <algorithm>
@@ -20,6 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A folder is read for the files the loader knows by their extension, so
+// that a README or a stray .txt beside the shapes is not a failed shape.
 bool supported(const fs::path& p) {
   try {
     format_from_path(p.string());
@@ -72,6 +79,8 @@ void add_arg(const std::string& arg, std::vector<BatchInput>& out, int depth) {
   const fs::path p(arg);
   std::error_code ec;
   if (fs::is_directory(p, ec)) {
+    // Sorted, because directory order differs between file systems and the
+    // output order is the input order.
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(p)) {
       if (e.is_regular_file() && supported(e.path())) files.push_back(e.path());
@@ -85,6 +94,8 @@ void add_arg(const std::string& arg, std::vector<BatchInput>& out, int depth) {
   }
 }
 
+// Names become output file names (NAME.svg, explore/NAME.html): two inputs
+// with one stem from different folders must not overwrite each other.
 void make_names_unique(std::vector<BatchInput>& inputs) {
   std::map<std::string, int> seen;
   for (BatchInput& in : inputs) {
@@ -109,6 +120,8 @@ PolygonSet load_input(const BatchInput& input, const LoadOptions& lo) {
   return input.source[0] == '{' ? read_geojson(in, input.name) : read_wkt(in, input.name);
 }
 
+// RFC 4180 quoting; a newline in an error message becomes a space so that
+// every shape stays one line of the CSV.
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";
@@ -119,6 +132,8 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
+// Milliseconds to the microsecond: finer digits are noise, and a fixed
+// format keeps the columns aligned for the eye and for `sort -g`.
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f", v);
@@ -160,6 +175,9 @@ ShapeOutcome run_shape(const BatchInput& input, const BatchOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     const PolygonSet polygons = load_input(input, options.load);
     if (polygons.empty()) throw InputError("no polygon in the input", label);
+    // A file may hold several polygons, and normalisation may split one into
+    // pieces: the batch decomposes the largest piece of all, as `decompose`
+    // does for its input, so that one line stands for one shape.
     std::optional<Shape> shape;
     for (const Polygon& p : polygons) {
       for (Shape& s : normalize_all(p, {true})) {
@@ -183,6 +201,8 @@ ShapeOutcome run_shape(const BatchInput& input, const BatchOptions& options) {
     o.timing = r.timing;
     o.ok = true;
   } catch (const InputError& e) {
+    // A bad shape is a line of the output, never the end of the batch: the
+    // exit codes are the CLI's (2 bad input, 1 our own bug), per shape.
     o.exit_code = 2;
     o.error = e.file().empty() ? label + ": " + e.what() : e.what();
   } catch (const GeometryError& e) {
@@ -206,6 +226,9 @@ std::size_t run_batch(const std::vector<BatchInput>& inputs, const BatchOptions&
   if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(n, 1)));
 
+  // Workers take the next index and park their outcome in `finished`; this
+  // thread delivers outcomes strictly in index order as they become
+  // available, so a slow shape holds back only the delivery, not the work.
   std::mutex m;
   std::condition_variable ready;
   std::map<std::size_t, ShapeOutcome> finished;  // done but not yet delivered
@@ -277,6 +300,8 @@ std::string summary_csv_row(const ShapeOutcome& o) {
 
 namespace {
 
+// Per class (the gallery's group): the component counts' mean and range,
+// the figures the paper reports per class, next to the mean time.
 struct ClassStats {
   int shapes = 0, failed = 0;
   std::size_t lo = SIZE_MAX, hi = 0, sum = 0;

@@ -54,6 +54,9 @@ bool read_json(const fs::path& path, const std::string& kind, const std::string&
   }
 }
 
+// A label is an integer whether the file writes it as 3 or 3.0 (numpy's
+// dumps do both); 3.5, NaN or a number beyond int64 is not, and drops the row
+// as gt_eval drops it.
 bool integral(const json& v, std::int64_t& out) {
   if (v.is_number_integer()) {
     out = v.get<std::int64_t>();
@@ -80,6 +83,8 @@ bool label_row(const json& row, std::vector<std::int64_t>& labels) {
   return true;
 }
 
+// Coordinates must be numbers; a string that looks like one is refused, as
+// numpy's float64 conversion of a JSON list refuses it in gt_eval.
 double number(const json& v, const char* what) {
   if (!v.is_number()) throw InputError(std::string(what) + " is not a number");
   return v.get<double>();
@@ -122,6 +127,8 @@ void read_triangulation(const json& doc, GroundTruth& g) {
   g.adjacency = triangle_adjacency(g.points, g.triangles);
 }
 
+// A row of the report for one shape: the class and counts every method's
+// row repeats, so that each row can be read (and averaged) on its own.
 MethodShape entry_for(const GroundTruth& g, const ShapeFigures& f) {
   MethodShape m;
   m.name = g.name;
@@ -132,6 +139,10 @@ MethodShape entry_for(const GroundTruth& g, const ShapeFigures& f) {
   return m;
 }
 
+// One shape of the split, every method and baseline on it. A defect in the
+// data drops only what depends on it (a missing majority row drops the
+// majority baseline, not the shape) and is listed, so that the means are
+// over the same shapes as gt_eval's.
 ShapeOutcome evaluate_shape(const fs::path& root, const std::string& name, const EvalOptions& o) {
   ShapeOutcome out;
   GroundTruth& g = out.truth;
@@ -316,6 +327,8 @@ ScoreSummary summarise(const std::vector<const MethodShape*>& rows) {
   return s;
 }
 
+// The shapes of a split are the .json files of its Shapes folder, sorted so
+// that the report's order does not depend on the file system.
 std::vector<std::string> list_names(const fs::path& shapes_dir) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(shapes_dir)) {

@@ -117,6 +117,9 @@ class NumpyGenerator {
   std::uint32_t high_ = 0;
 };
 
+// Summed as numpy sums it (the two dot products apart, then subtracted), not
+// as the shoelace's usual cross products: area_ratio is compared with
+// gt_eval's to 1e-6, and the order of operations moves its last bits.
 double ring_area(const Ring& r) {
   // numpy: 0.5 * |x . roll(y, -1) - y . roll(x, -1)|
   double a = 0, b = 0;
@@ -143,6 +146,9 @@ bool inside_ring(Point p, const Ring& r) {
   return in;
 }
 
+// Where a triangle's centroid lies in no component (a sliver at a cut), it
+// goes to the nearest one by distance to the boundary, as gt_eval assigns it;
+// the tiny floor on l2 keeps a repeated vertex from dividing by zero.
 double distance_to_ring(Point p, const Ring& r) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < r.size(); ++i) {
@@ -164,6 +170,7 @@ Ring open_ring(const Ring& r) {
   return out;
 }
 
+// numpy's median: the mean of the two middle values for an even count.
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -279,6 +286,8 @@ PartitionScores compare_partitions(const std::vector<int>& a, const std::vector<
   return c.score(a, b, weight);
 }
 
+// Parts of at least `fraction` of the area: the part count that tiny
+// slivers, which no annotator draws, cannot inflate.
 int big_parts(const std::vector<int>& parts, const std::vector<double>& weight, double fraction) {
   std::vector<double> area(static_cast<std::size_t>(region_count(parts)), 0.0);
   for (std::size_t t = 0; t < parts.size(); ++t) area[static_cast<std::size_t>(parts[t])] += weight[t];

@@ -45,6 +45,8 @@ ojson summary_json(const ScoreSummary& s) {
   return j;
 }
 
+// The parameters each method ran with, so that a report says by itself what
+// its figures are of (a preset's name alone would not, once options override it).
 ojson params_json(const Options& o) {
   if (o.method == Method::Acd) {
     return {{"method", "acd"},
