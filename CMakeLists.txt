@@ -56,6 +56,20 @@ endif()
 
 file(GLOB_RECURSE LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 list(FILTER LIB_SOURCES EXCLUDE REGEX "/src/app/")
+
+# include/alphadecomp/version.hpp, from the project's version above.
+set(ALPHADECOMP_GENERATED_INCLUDE ${PROJECT_BINARY_DIR}/include)
+configure_file(cmake/version.hpp.in ${ALPHADECOMP_GENERATED_INCLUDE}/alphadecomp/version.hpp @ONLY)
+
+# The explorer's page is kept as plain HTML (src/explore/page.html) and
+# compiled in as bytes, regenerated whenever the page changes.
+set(EXPLORE_PAGE_CPP ${PROJECT_BINARY_DIR}/generated/explore_page_html.cpp)
+add_custom_command(OUTPUT ${EXPLORE_PAGE_CPP}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/src/explore/page.html -DOUTPUT=${EXPLORE_PAGE_CPP}
+          -DSYMBOL=explore_page_html -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/src/explore/page.html ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding src/explore/page.html")
+list(APPEND LIB_SOURCES ${EXPLORE_PAGE_CPP})
 set(ALPHADECOMP_DEPS PkgConfig::POLYCLIPPING CGAL::CGAL Boost::boost nlohmann_json::nlohmann_json
   ${STB_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS})
 # Compiled once, linked twice: into the library that is installed (shared
@@ -63,7 +77,7 @@ set(ALPHADECOMP_DEPS PkgConfig::POLYCLIPPING CGAL::CGAL Boost::boost nlohmann_js
 # without the dynamic loader resolving the library's symbols at every run.
 add_library(alphadecomp_objects OBJECT ${LIB_SOURCES})
 set_target_properties(alphadecomp_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(alphadecomp_objects PUBLIC ${PROJECT_SOURCE_DIR}/include
+target_include_directories(alphadecomp_objects PUBLIC ${PROJECT_SOURCE_DIR}/include ${ALPHADECOMP_GENERATED_INCLUDE}
   PRIVATE ${PROJECT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR})
 target_compile_options(alphadecomp_objects PRIVATE ${ALPHADECOMP_WARNINGS})
 target_compile_definitions(alphadecomp_objects PRIVATE ALPHADECOMP_GLPK_SONAME="${GLPK_SONAME}")
@@ -75,12 +89,13 @@ set_target_properties(alphadecomp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSIO
   POSITION_INDEPENDENT_CODE ON)
 target_include_directories(alphadecomp PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${ALPHADECOMP_GENERATED_INCLUDE}>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(alphadecomp PRIVATE ${ALPHADECOMP_DEPS})
 
 if(BUILD_SHARED_LIBS)
   add_library(alphadecomp_static STATIC $<TARGET_OBJECTS:alphadecomp_objects>)
-  target_include_directories(alphadecomp_static PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(alphadecomp_static PUBLIC ${PROJECT_SOURCE_DIR}/include ${ALPHADECOMP_GENERATED_INCLUDE})
   # stb and GMP are linked in too where their archives exist (both are
   # position-independent on Debian); the shared GMP that CGAL names is then
   # not needed, and --as-needed drops it.
@@ -163,6 +178,8 @@ install(TARGETS alphadecomp EXPORT alphadecompTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS alphadecomp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/alphadecomp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${ALPHADECOMP_GENERATED_INCLUDE}/alphadecomp/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/alphadecomp)
 install(EXPORT alphadecompTargets NAMESPACE alphadecomp::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/alphadecomp)
 configure_package_config_file(cmake/alphadecompConfig.cmake.in
@@ -195,7 +212,7 @@ if(ALPHADECOMP_FUZZ)
   endif()
   set(FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_library(alphadecomp_fuzzlib STATIC ${LIB_SOURCES})
-  target_include_directories(alphadecomp_fuzzlib PUBLIC ${PROJECT_SOURCE_DIR}/include
+  target_include_directories(alphadecomp_fuzzlib PUBLIC ${PROJECT_SOURCE_DIR}/include ${ALPHADECOMP_GENERATED_INCLUDE}
     PRIVATE ${PROJECT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR})
   target_compile_options(alphadecomp_fuzzlib PRIVATE ${FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
   target_compile_definitions(alphadecomp_fuzzlib PRIVATE ALPHADECOMP_GLPK_SONAME="${GLPK_SONAME}")

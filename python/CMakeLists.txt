@@ -23,7 +23,6 @@ set_target_properties(alphadecomp_py PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 target_compile_options(alphadecomp_py PRIVATE ${ALPHADECOMP_WARNINGS})
-target_compile_definitions(alphadecomp_py PRIVATE ALPHADECOMP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(alphadecomp_py PRIVATE alphadecomp)
 
 set(ALPHADECOMP_PYTHON_INSTALL_DIR

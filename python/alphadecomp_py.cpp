@@ -15,6 +15,7 @@
 #include "alphadecomp/alphadecomp.hpp"
 #include "alphadecomp/demo.hpp"
 #include "alphadecomp/svg.hpp"
+#include "alphadecomp/version.hpp"
 
 namespace py = pybind11;
 using namespace alphadecomp;

@@ -11,6 +11,7 @@
 #include "alphadecomp/alphadecomp.hpp"
 #include "alphadecomp/demo.hpp"
 #include "alphadecomp/explore.hpp"
+#include "explore/page_template.hpp"
 #include "test_util.hpp"
 
 namespace alphadecomp {
@@ -141,6 +142,17 @@ TEST(Explore, AlphaViewsHoldEveryBridgeOfTheirSample) {
   ASSERT_EQ(few.alphas.size(), 5u);
   EXPECT_EQ(few.alphas.front().alpha, few.hierarchy.features.alphas.front());
   EXPECT_EQ(few.alphas.back().alpha, few.hierarchy.features.alphas.back());
+}
+
+// The page is kept as src/explore/page.html and compiled in by CMake
+// (cmake/embed.cmake): what the library holds is that file, byte for byte,
+// so the explorer writes exactly what the page's author sees.
+TEST(Explore, EmbeddedPageIsPageHtmlByteForByte) {
+  const std::string file = testing::slurp(testing::test_data() / ".." / ".." / "src" / "explore" / "page.html");
+  ASSERT_FALSE(file.empty());
+  EXPECT_EQ(detail::explore_template(), file);
+  EXPECT_NE(file.find("@TITLE@"), std::string::npos);
+  EXPECT_NE(file.find("@DATA@"), std::string::npos);
 }
 
 TEST(Explore, PageIsSelfContainedAndItsDataDecodes) {

@@ -17,6 +17,7 @@
 #include "alphadecomp/preset.hpp"
 #include "alphadecomp/report.hpp"
 #include "alphadecomp/types.hpp"
+#include "alphadecomp/version.hpp"
 
 namespace alphadecomp {
 

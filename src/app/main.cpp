@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "alphadecomp/errors.hpp"
+#include "alphadecomp/version.hpp"
 #include "app/cli.hpp"
 
 int main(int argc, char** argv) {
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
   mallopt(M_TOP_PAD, 16 << 20);
   CLI::App app{"alphadecomp: alpha-decomposition of 2D shapes into natural parts (Lu et al. 2012)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "alphadecomp 0.1.0");
+  app.set_version_flag("--version", "alphadecomp " ALPHADECOMP_VERSION);
   cli::Action action;
   using Registration = void (*)(CLI::App&, cli::Action&);
   static constexpr std::pair<const char*, Registration> kSubcommands[] = {
