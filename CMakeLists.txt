@@ -235,6 +235,19 @@ if(ALPHADECOMP_PYTHON)
   add_subdirectory(python)
 endif()
 
+# ---------------------------------------------------------------- bit-identical on MPEG-7
+# Every 50th MPEG-7 image through bridges, features and decompose at 14 alpha
+# with both engines, against the recorded digests (scripts/check-identical.sh;
+# run it by hand on all 1400, or against a reference build). Skips (77)
+# without the data.
+if(ALPHADECOMP_TESTS)
+  add_test(NAME mpeg7_bit_identical_14_alpha
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-identical.sh --cli $<TARGET_FILE:alphadecomp_cli> --every 50
+            --data ${ALPHADECOMP_DATA_DIR})
+  set_tests_properties(mpeg7_bit_identical_14_alpha PROPERTIES LABELS data SKIP_RETURN_CODE 77
+    TIMEOUT ${ALPHADECOMP_TEST_TIMEOUT})
+endif()
+
 # ---------------------------------------------------------------- eval against gt_eval.py
 # `alphadecomp eval` must report gt_eval.py's figures (the project's yardstick,
 # beside the data); each test skips (77) without gt_eval, numpy or the split.
