@@ -19,6 +19,7 @@
 #include "alphadecomp/demo.hpp"
 #include "alphadecomp/limits.hpp"
 #include "alphadecomp/svg.hpp"
+#include "alphadecomp/version.hpp"
 
 namespace py = pybind11;
 using namespace alphadecomp;

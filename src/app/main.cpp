@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "alphadecomp/errors.hpp"
+#include "alphadecomp/version.hpp"
 #include "app/cli.hpp"
 
 namespace {
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
   mallopt(M_TOP_PAD, 16 << 20);
   CLI::App app{"alphadecomp: alpha-decomposition of 2D shapes into natural parts (Lu et al. 2012)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "alphadecomp 0.1.0");
+  app.set_version_flag("--version", "alphadecomp " ALPHADECOMP_VERSION);
   // Usage errors read like every other error: one line, then the hint.
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return "alphadecomp: " + one_line(e.what()) + "\nRun with --help for more information.\n";

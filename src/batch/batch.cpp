@@ -1,3 +1,8 @@
+// Many shapes through the pipeline on a pool of threads. Each shape is a
+// pure run of the library (load, normalise, decompose, report), so the
+// threads share nothing but the queue; results are handed back in input
+// order, so that the JSONL, the CSV and the gallery are byte-identical for
+// any number of jobs.
 #include "alphadecomp/batch.hpp"
 
 #include <algorithm>
@@ -21,6 +26,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A folder is read for the files the loader knows by their extension, so
+// that a README or a stray .txt beside the shapes is not a failed shape.
 bool supported(const fs::path& p) {
   try {
     format_from_path(p.string());
@@ -74,6 +81,8 @@ void add_arg(const std::string& arg, std::vector<BatchInput>& out, int depth, st
   const fs::path p(arg);
   std::error_code ec;
   if (fs::is_directory(p, ec)) {
+    // Sorted, because directory order differs between file systems and the
+    // output order is the input order.
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(p)) {
       if (e.is_regular_file() && supported(e.path())) files.push_back(e.path());
@@ -168,6 +177,8 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
+// Milliseconds to the microsecond: finer digits are noise, and a fixed
+// format keeps the columns aligned for the eye and for `sort -g`.
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f", v);
@@ -248,6 +259,8 @@ ShapeOutcome run_shape(const BatchInput& input, const BatchOptions& options) {
     o.timing = timing;
     o.ok = true;
   } catch (const InputError& e) {
+    // A bad shape is a line of the output, never the end of the batch: the
+    // exit codes are the CLI's (2 bad input, 1 our own bug), per shape.
     o.exit_code = 2;
     o.error = e.file().empty() ? label + ": " + e.what() : e.what();
   } catch (const LimitError& e) {
@@ -274,6 +287,9 @@ std::size_t run_batch(const std::vector<BatchInput>& inputs, const BatchOptions&
   if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(n, 1)));
 
+  // Workers take the next index and park their outcome in `finished`; this
+  // thread delivers outcomes strictly in index order as they become
+  // available, so a slow shape holds back only the delivery, not the work.
   std::mutex m;
   std::condition_variable ready;
   std::map<std::size_t, ShapeOutcome> finished;  // done but not yet delivered
@@ -356,6 +372,8 @@ std::string summary_csv_row(const ShapeOutcome& o) {
 
 namespace {
 
+// Per class (the gallery's group): the component counts' mean and range,
+// the figures the paper reports per class, next to the mean time.
 struct ClassStats {
   int shapes = 0, failed = 0;
   std::size_t lo = SIZE_MAX, hi = 0, sum = 0;
