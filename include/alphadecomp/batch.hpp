@@ -4,6 +4,7 @@
 #pragma once
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,12 +17,22 @@ struct BatchInput {
   bool inline_geometry = false;
   std::string name;     // unique within a batch; names the shape's files
   std::string group;    // the class: "octopus" for octopus-7.gif, else the folder's name
+  // Read from a .geojson file (`source`): one feature of its FeatureCollection
+  // (`in_collection`, named <stem>-<index>), or the file's lone Feature or
+  // geometry. Its parts also go to parts.geojson.
+  std::shared_ptr<const GeoJsonFeature> feature;
+  bool in_collection = false;
 };
 
 // Files, folders (their supported files, sorted by name, not recursive) and
 // list files (@list.txt: one path per line, # comments), in the order given.
-// Throws InputError for a path that does not exist.
+// A .geojson file that holds a FeatureCollection gives one input per feature,
+// each decomposed on its own. Throws InputError for a path that does not exist.
 std::vector<BatchInput> expand_inputs(const std::vector<std::string>& args);
+
+// How results.jsonl and error messages name an input: its path; the path and
+// "#features[<index>]" for a feature of a collection; the name of an inline geometry.
+std::string input_label(const BatchInput& input);
 
 // One line of `batch --stream`: a path, or a WKT (POLYGON/MULTIPOLYGON ...) or
 // GeoJSON ({...}) geometry written inline.
@@ -41,6 +52,9 @@ struct ShapeOutcome {
   std::string error;
   std::string json;       // one line, newline-terminated: the decompose JSON or {"input","error"}
   std::string svg;
+  // For an input read from GeoJSON: part_features() of its parts, with the
+  // source feature's id and properties, or failed_feature() when it failed.
+  std::string parts_geojson;
   std::size_t vertices = 0;
   std::size_t holes = 0;
   std::size_t components = 0;

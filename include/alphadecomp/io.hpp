@@ -5,8 +5,10 @@
 // and never anything else; see docs/formats.md for what each format accepts.
 #pragma once
 #include <cstddef>
+#include <exception>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "alphadecomp/types.hpp"
 
@@ -45,6 +47,21 @@ PolygonSet read_poly(std::istream& in, const std::string& name);
 PolygonSet read_wkt(std::istream& in, const std::string& name);
 PolygonSet read_geojson(std::istream& in, const std::string& name);
 PolygonSet read_shape_json(std::istream& in, const std::string& name);
+
+// One feature of a GeoJSON document, read on its own.
+struct GeoJsonFeature {
+  std::size_t index = 0;     // its place in the FeatureCollection: "features[index]"
+  std::string id;            // its "id" as JSON text; "" when it has none
+  std::string properties;    // its "properties" as JSON text (an object or "null"); "" when absent
+  PolygonSet polygons;       // as written; empty when `error` is set
+  std::exception_ptr error;  // the InputError that reading its geometry raised, naming the feature
+};
+
+// Every feature of a GeoJSON FeatureCollection, each read on its own, so that
+// a feature whose geometry cannot be read fails alone; a lone Feature or
+// geometry is one feature (index 0). Throws InputError for text that is not
+// JSON, or JSON that is not GeoJSON, or a collection without a "features" array.
+std::vector<GeoJsonFeature> read_geojson_features(std::istream& in, const std::string& name);
 
 // Writers. Outer boundaries are written CCW and holes CW (reversed in place
 // when needed, keeping the first vertex); coordinates use the shortest text

@@ -1,11 +1,13 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "alphadecomp/batch.hpp"
 #include "alphadecomp/explore.hpp"
@@ -127,6 +129,13 @@ FolderRun run_folder(const std::vector<BatchInput>& inputs, const BatchOptions& 
   StagedFile results(dir / "results.jsonl");
   StagedFile summary(dir / "summary.csv");
   summary.write(summary_csv_header());
+  // parts.geojson: the parts of every input read from GeoJSON, in its units.
+  std::optional<StagedFile> parts;
+  if (std::any_of(inputs.begin(), inputs.end(), [](const BatchInput& in) { return in.feature != nullptr; })) {
+    parts.emplace(dir / "parts.geojson");
+    parts->write("{\"type\":\"FeatureCollection\",\"features\":[\n");
+  }
+  bool first_part = true;
   std::vector<GalleryEntry> gallery;
   Progress progress(inputs.size());
   std::size_t failed = 0;
@@ -136,6 +145,10 @@ FolderRun run_folder(const std::vector<BatchInput>& inputs, const BatchOptions& 
       [&](std::size_t, ShapeOutcome&& o) {
         results.write(o.json);
         summary.write(summary_csv_row(o));
+        if (parts && !o.parts_geojson.empty()) {
+          parts->write(first_part ? o.parts_geojson : ",\n" + o.parts_geojson);
+          first_part = false;
+        }
         GalleryEntry e;
         e.name = o.input.name;
         e.group = o.input.group;
@@ -149,7 +162,7 @@ FolderRun run_folder(const std::vector<BatchInput>& inputs, const BatchOptions& 
           e.link = e.svg_path;
           write_file_atomic((dir / e.svg_path).string(), o.svg);
         }
-        if (o.ok && args.explore && !o.input.inline_geometry) {
+        if (o.ok && args.explore && !o.input.inline_geometry && !o.input.in_collection) {
           ExploreOptions eo;
           eo.features = bo.options.features;
           eo.decompose = bo.options.decompose;
@@ -175,6 +188,10 @@ FolderRun run_folder(const std::vector<BatchInput>& inputs, const BatchOptions& 
       &g_interrupted);
   results.commit();
   summary.commit();
+  if (parts) {
+    parts->write("\n]}\n");
+    parts->commit();
+  }
   write_file_atomic((dir / "index.html").string(),
                     batch_gallery("alphadecomp batch: " + std::to_string(delivered) + " shapes", gallery));
   for (GalleryEntry& e : gallery) {

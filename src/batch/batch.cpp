@@ -14,6 +14,8 @@
 #include <thread>
 
 #include "alphadecomp/html.hpp"
+#include "alphadecomp/parts.hpp"
+#include "io/io_detail.hpp"
 
 namespace alphadecomp {
 namespace fs = std::filesystem;
@@ -41,12 +43,42 @@ std::string group_of(const fs::path& p) {
   return parent.empty() ? "inputs" : parent;
 }
 
+// The features of a .geojson file, or nothing when it cannot be read as
+// GeoJSON; then it stays one input, and loading it reports why.
+std::vector<GeoJsonFeature> geojson_features(const fs::path& p) {
+  if (io_detail::to_lower(p.extension().string()) != ".geojson") return {};
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return {};
+  try {
+    return read_geojson_features(in, p.string());
+  } catch (const InputError&) {
+    return {};
+  }
+}
+
 void add_path(const fs::path& p, std::vector<BatchInput>& out) {
   BatchInput in;
   in.source = p.string();
   in.name = p.stem().string();
   in.group = group_of(p);
-  out.push_back(std::move(in));
+  std::vector<GeoJsonFeature> features = geojson_features(p);
+  if (features.size() == 1) {
+    in.feature = std::make_shared<const GeoJsonFeature>(std::move(features.front()));
+    features.clear();
+  }
+  if (features.empty()) {
+    out.push_back(std::move(in));
+    return;
+  }
+  // A FeatureCollection: every feature is a shape of its own.
+  in.group = in.name;
+  in.in_collection = true;
+  for (GeoJsonFeature& f : features) {
+    BatchInput member = in;
+    member.name = in.name + "-" + std::to_string(f.index);
+    member.feature = std::make_shared<const GeoJsonFeature>(std::move(f));
+    out.push_back(std::move(member));
+  }
 }
 
 void add_arg(const std::string& arg, std::vector<BatchInput>& out, int depth) {
@@ -104,10 +136,17 @@ std::string trim(const std::string& s) {
 }
 
 PolygonSet load_input(const BatchInput& input, const LoadOptions& lo) {
+  if (input.feature) {
+    if (input.feature->error) std::rethrow_exception(input.feature->error);
+    io_detail::enforce_vertex_limit(input.feature->polygons, lo.max_vertices, input_label(input));
+    return input.feature->polygons;
+  }
   if (!input.inline_geometry) return load(input.source, lo);
   std::istringstream in(input.source);
   return input.source[0] == '{' ? read_geojson(in, input.name) : read_wkt(in, input.name);
 }
+
+PartSource part_source(const BatchInput& input) { return {input.feature->id, input.feature->properties}; }
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -134,6 +173,12 @@ std::vector<BatchInput> expand_inputs(const std::vector<std::string>& args) {
   return out;
 }
 
+std::string input_label(const BatchInput& input) {
+  if (input.inline_geometry) return input.name;
+  if (input.in_collection) return input.source + "#features[" + std::to_string(input.feature->index) + "]";
+  return input.source;
+}
+
 BatchInput stream_input(const std::string& raw, std::size_t line_number) {
   BatchInput in;
   in.source = trim(raw);
@@ -155,7 +200,7 @@ BatchInput stream_input(const std::string& raw, std::size_t line_number) {
 ShapeOutcome run_shape(const BatchInput& input, const BatchOptions& options) {
   ShapeOutcome o;
   o.input = input;
-  const std::string label = input.inline_geometry ? input.name : input.source;
+  const std::string label = input_label(input);
   try {
     const auto t0 = std::chrono::steady_clock::now();
     const PolygonSet polygons = load_input(input, options.load);
@@ -174,6 +219,11 @@ ShapeOutcome run_shape(const BatchInput& input, const BatchOptions& options) {
     o.json = decomposition_json(label, *shape, r.features, options.options, r.decomposition, r.timing, ro);
     if (options.svg) {
       o.svg = decomposition_svg(*shape, r.features, r.decomposition, options.options.decompose.tau);
+    }
+    if (input.feature) {
+      std::vector<Part> parts = describe_parts(*shape, r.decomposition);
+      restore_input_vertices(parts, shape->grid, polygons);
+      o.parts_geojson = part_features(parts, part_source(input));
     }
     o.vertices = shape->polygon.vertex_count();
     o.holes = shape->polygon.holes.size();
@@ -195,7 +245,10 @@ ShapeOutcome run_shape(const BatchInput& input, const BatchOptions& options) {
     o.exit_code = 1;
     o.error = label + ": internal error: " + e.what();
   }
-  if (!o.ok) o.json = error_json(label, o.error);
+  if (!o.ok) {
+    o.json = error_json(label, o.error);
+    if (input.feature) o.parts_geojson = failed_feature(part_source(input), o.error);
+  }
   return o;
 }
 

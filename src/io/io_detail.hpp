@@ -45,6 +45,10 @@ PolygonSet shape_json_from_json(const nlohmann::json& doc, const std::string& na
 // True for an object that looks like GeoJSON rather than shape-structure JSON.
 bool looks_like_geojson(const nlohmann::json& doc);
 
+// InputError "too many vertices: N > limit" naming `name` when the polygons
+// hold more than `limit` vertices in all.
+void enforce_vertex_limit(const PolygonSet& polygons, std::size_t limit, const std::string& name);
+
 PolygonSet parse_poly(std::string_view text, const std::string& name);
 PolygonSet parse_wkt(std::string_view text, const std::string& name);
 

@@ -69,6 +69,16 @@ class GeoJsonReader {
  public:
   explicit GeoJsonReader(const std::string& name) : name_(name) {}
 
+  // One feature on its own: its polygons, or InputError naming the place.
+  PolygonSet read_one_feature(const json& feature, const std::string& where) {
+    polygons_.clear();
+    const std::string type = type_of(feature, where);
+    if (type != "Feature") fail(where, "expected a Feature, found type " + quote_token(type));
+    read_feature(feature, where);
+    if (polygons_.empty()) fail(where, "no polygons in the feature");
+    return std::move(polygons_);
+  }
+
   PolygonSet read(const json& doc) {
     const std::string type = type_of(doc, "");
     if (type == "FeatureCollection") read_collection(doc);
@@ -235,6 +245,49 @@ PolygonSet shape_json_from_json(const json& doc, const std::string& name) {
 }
 
 }  // namespace io_detail
+
+std::vector<GeoJsonFeature> read_geojson_features(std::istream& in, const std::string& name) {
+  using nlohmann::json;
+  const std::string text = io_detail::slurp(in, name);
+  const json doc = io_detail::parse_json(text, name);
+  if (!io_detail::looks_like_geojson(doc)) throw InputError("expected a GeoJSON object", name);
+  // Ids and properties are written back as they were, members in file order.
+  const auto ordered = nlohmann::ordered_json::parse(text);
+  auto keep = [](const nlohmann::ordered_json& object, GeoJsonFeature& f) {
+    if (!object.is_object()) return;
+    if (auto id = object.find("id"); id != object.end()) f.id = id->dump();
+    if (auto props = object.find("properties"); props != object.end()) f.properties = props->dump();
+  };
+  std::vector<GeoJsonFeature> out;
+  if (doc["type"] != "FeatureCollection") {
+    // A lone Feature or geometry is one feature, read like the whole file.
+    GeoJsonFeature f;
+    if (doc["type"] == "Feature") keep(ordered, f);
+    try {
+      f.polygons = io_detail::geojson_from_json(doc, name);
+    } catch (const InputError&) {
+      f.error = std::current_exception();
+    }
+    out.push_back(std::move(f));
+    return out;
+  }
+  auto features = doc.find("features");
+  if (features == doc.end() || !features->is_array()) throw InputError("\"features\" is not an array", name);
+  out.reserve(features->size());
+  for (std::size_t i = 0; i < features->size(); ++i) {
+    const json& feature = (*features)[i];
+    GeoJsonFeature f;
+    f.index = i;
+    keep(ordered["features"][i], f);
+    try {
+      f.polygons = io_detail::GeoJsonReader(name).read_one_feature(feature, "features[" + std::to_string(i) + "]");
+    } catch (const InputError&) {
+      f.error = std::current_exception();
+    }
+    out.push_back(std::move(f));
+  }
+  return out;
+}
 
 PolygonSet read_geojson(std::istream& in, const std::string& name) {
   const std::string text = io_detail::slurp(in, name);

@@ -94,14 +94,14 @@ Format format_from_name(const std::string& name) {
   throw InputError("unknown format " + io_detail::quote_token(name) + " (known: auto poly wkt geojson json image)");
 }
 
-namespace {
-
-void enforce_vertex_limit(const PolygonSet& polygons, std::size_t limit, const std::string& name) {
+void io_detail::enforce_vertex_limit(const PolygonSet& polygons, std::size_t limit, const std::string& name) {
   std::size_t n = 0;
   for (const Polygon& p : polygons) n += p.vertex_count();
   if (n > limit)
     throw InputError("too many vertices: " + std::to_string(n) + " > " + std::to_string(limit), name);
 }
+
+namespace {
 
 PolygonSet load_unchecked(const std::string& path, const LoadOptions& options) {
   const bool from_stdin = path == "-";
@@ -121,7 +121,7 @@ PolygonSet load_unchecked(const std::string& path, const LoadOptions& options) {
 
 PolygonSet load(const std::string& path, const LoadOptions& options) {
   PolygonSet polygons = load_unchecked(path, options);
-  enforce_vertex_limit(polygons, options.max_vertices, path == "-" ? "<stdin>" : path);
+  io_detail::enforce_vertex_limit(polygons, options.max_vertices, path == "-" ? "<stdin>" : path);
   return polygons;
 }
 
