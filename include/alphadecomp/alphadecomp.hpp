@@ -14,6 +14,7 @@
 #include "alphadecomp/features.hpp"
 #include "alphadecomp/geometry.hpp"
 #include "alphadecomp/io.hpp"
+#include "alphadecomp/parts.hpp"
 #include "alphadecomp/preset.hpp"
 #include "alphadecomp/report.hpp"
 #include "alphadecomp/types.hpp"

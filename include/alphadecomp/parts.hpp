@@ -12,11 +12,16 @@
 namespace alphadecomp {
 
 struct Part {
-  Polygon polygon;  // the component, outer CCW and holes CW
-  double area = 0;  // in the input's units, squared
+  Polygon polygon;  // the component as split() gives it, outer CCW and holes CW
+  // The same region as a valid OGC polygon: where a cut joins a hole to the
+  // rest and the outer ring walks it twice, the ring is opened there into the
+  // outer ring and the hole it went round; what GIS output writes.
+  Polygon simple;
+  double area = 0;  // of `simple`, in the input's units squared (summed about the shape's centre, for precision)
   // The part's own concavity: ACD's straight-line measure of the component
   // alone (max_component_concavity), as a fraction of the whole shape's D so
-  // that it compares with tau; +infinity for a part with holes.
+  // that it compares with tau; +infinity for a component that keeps a hole no
+  // cut joins (ACD's measure does not apply to those).
   double concavity = 0;
   std::vector<std::size_t> cuts;  // indices into Decomposition::cuts of the cuts on its boundary, ascending
 };
@@ -27,7 +32,8 @@ std::vector<Part> describe_parts(const Shape& shape, const Decomposition& d);
 // Moves each vertex of the parts that is an input vertex snapped to `grid`
 // (normalisation puts every vertex on it) back onto that input vertex, so that
 // the parts reproduce the input's own coordinates bit for bit; vertices that
-// normalisation made (repairs, Steiner points) stay where they are. `input` is
+// normalisation made (repairs, Steiner points) stay where they are. Both
+// polygons of each part are moved and its area is taken again. `input` is
 // what was normalised, before normalisation; where several input vertices
 // snap to one grid point, the first in input order is used.
 void restore_input_vertices(std::vector<Part>& parts, const Grid& grid, const PolygonSet& input);

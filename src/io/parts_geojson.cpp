@@ -75,7 +75,7 @@ std::string part_features(const std::vector<Part>& parts, const PartSource& sour
     props["concavity"] = std::isfinite(p.concavity) ? ordered_json(p.concavity) : ordered_json(nullptr);
     props["cuts"] = p.cuts;
     if (i > 0) out += ",\n";
-    out += feature(source, std::move(props), polygon_geometry(p.polygon)).dump();
+    out += feature(source, std::move(props), polygon_geometry(p.simple)).dump();
   }
   return out;
 }
