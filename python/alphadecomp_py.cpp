@@ -7,14 +7,26 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <sstream>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "alphadecomp/alphadecomp.hpp"
 #include "alphadecomp/demo.hpp"
+#include "alphadecomp/parts.hpp"
 #include "alphadecomp/svg.hpp"
+#include "alphadecomp/trace.hpp"
 
 namespace py = pybind11;
 using namespace alphadecomp;
@@ -120,9 +132,13 @@ py::list polygons_to(const std::vector<Polygon>& ps) {
 py::tuple point_to(Point p) { return py::make_tuple(p.x, p.y); }
 py::tuple vertex_to(VertexRef v) { return py::make_tuple(v.boundary, v.index); }
 
+struct MaskPlacement;
+std::optional<Shape> shape_from_memory(const py::object& outer, const py::object& holes, const MaskPlacement* placement);
+
 // `outer` is either a Shape from normalize() (then holes must be empty) or
-// the outer ring, normalised here.
-Shape shape_from(const py::object& outer, const py::object& holes) {
+// the outer ring, normalised here; or a mask or a geometry (in-memory inputs).
+Shape shape_from(const py::object& outer, const py::object& holes, const MaskPlacement* placement = nullptr) {
+  if (std::optional<Shape> s = shape_from_memory(outer, holes, placement)) return std::move(*s);
   if (py::isinstance<Shape>(outer)) {
     if (!holes.is_none() && py::len(holes) != 0) throw InputError("holes: must be empty when outer is a Shape");
     return outer.cast<Shape>();
@@ -206,6 +222,7 @@ struct PyDecomposition {
   Shape shape;
   Options options;
   Result result;
+  mutable std::optional<std::vector<Part>> parts;  // describe_parts(), when first asked for
 };
 
 struct PyFeatures {
@@ -278,26 +295,251 @@ std::vector<Feature> intolerable(const FeatureSet& fs, double tau) {
   return out;
 }
 
+// ---------------------------------------------------------------- in-memory inputs
+// A numpy mask, traced like an image file; any object with __geo_interface__
+// or a GeoJSON geometry dict, read by the library's GeoJSON reader (so its
+// errors name the ring and vertex as for a file); or the rings as before.
+// Everything that touches Python happens with the GIL held (read_memory_input);
+// tracing and normalising (shape_of) need no Python and run without it.
+
+struct MaskPlacement {
+  py::object background = py::int_(0);
+  Point origin{0, 0};
+  Point pixel_size{1, 1};
+  bool given = false;  // any of the three was passed: read the array as a mask whatever its shape
+};
+
+Point number_pair(const py::object& obj, const char* what, bool positive) {
+  const std::string need = positive ? " > 0" : "";
+  auto check = [&](double v) {
+    if (!std::isfinite(v) || (positive && v <= 0)) throw InputError(std::string(what) + ": must be finite" + need);
+    return v;
+  };
+  if (py::isinstance<py::sequence>(obj) && !py::isinstance<py::str>(obj)) {
+    const auto seq = obj.cast<py::sequence>();
+    if (py::len(seq) != 2) throw InputError(std::string(what) + ": expected a number or an (x, y) pair");
+    return {check(finite_number(seq[0], what)), check(finite_number(seq[1], what))};
+  }
+  if (!positive) throw InputError(std::string(what) + ": expected an (x, y) pair");
+  const double v = check(finite_number(obj, what));
+  return {v, v};
+}
+
+MaskPlacement mask_placement(const py::object& background, const py::object& origin, const py::object& pixel_size) {
+  MaskPlacement p;
+  p.given = !background.is_none() || !origin.is_none() || !pixel_size.is_none();
+  if (!background.is_none()) {
+    if (!py::isinstance<py::bool_>(background)) finite_number(background, "background");  // NaN is allowed
+    p.background = background;
+  }
+  if (!origin.is_none()) p.origin = number_pair(origin, "origin", false);
+  if (!pixel_size.is_none()) p.pixel_size = number_pair(pixel_size, "pixel_size", true);
+  return p;
+}
+
+// A 2-D numpy array of bool, integers or floats is a mask, except an N x 2
+// array of numbers, which stays a ring (as it always was) unless a mask
+// option says otherwise.
+bool is_mask(const py::handle& obj, const MaskPlacement* placement) {
+  if (!py::isinstance<py::array>(obj)) return false;
+  const auto a = py::reinterpret_borrow<py::array>(obj);
+  const char kind = a.dtype().kind();
+  if (a.ndim() != 2 || (kind != 'b' && kind != 'i' && kind != 'u' && kind != 'f')) return placement && placement->given;
+  return kind == 'b' || a.shape(1) != 2 || (placement && placement->given);
+}
+
+Image image_from_mask(const py::handle& obj, const MaskPlacement& placement) {
+  const py::module_ np = py::module_::import("numpy");
+  const py::array a = np.attr("asarray")(obj);
+  const char kind = a.dtype().kind();
+  if (a.ndim() != 2) throw InputError("mask: expected a 2-D array, got shape " + shape_text(a));
+  if (kind != 'b' && kind != 'i' && kind != 'u' && kind != 'f') {
+    throw InputError("mask: expected an array of bool, integers or floats, got dtype " +
+                     py::str(a.dtype()).cast<std::string>());
+  }
+  if (a.shape(0) == 0 || a.shape(1) == 0) throw InputError("mask: empty, shape " + shape_text(a));
+  const py::object& bg = placement.background;
+  const bool nan_background = py::isinstance<py::float_>(bg) && std::isnan(bg.cast<double>());
+  py::object foreground;
+  if (kind == 'f') {
+    const py::object nan = np.attr("isnan")(a);
+    if (!nan_background && nan.attr("any")().cast<bool>()) {
+      const py::tuple at = np.attr("argwhere")(nan).attr("__getitem__")(0).attr("tolist")().cast<py::tuple>();
+      throw InputError("mask: NaN at row " + py::str(at[0]).cast<std::string>() + ", column " +
+                       py::str(at[1]).cast<std::string>() + " (background=float('nan') reads NaN as background)");
+    }
+    foreground = nan_background ? np.attr("logical_not")(nan) : np.attr("not_equal")(a, bg);
+  } else {
+    foreground = np.attr("not_equal")(a, bg);
+  }
+  using Bytes = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>;
+  const auto bytes = py::cast<Bytes>(foreground);
+  Image image;
+  image.height = static_cast<int>(std::min<py::ssize_t>(a.shape(0), std::numeric_limits<int>::max()));
+  image.width = static_cast<int>(std::min<py::ssize_t>(a.shape(1), std::numeric_limits<int>::max()));
+  if (image.height != a.shape(0) || image.width != a.shape(1)) throw InputError("mask: too large, shape " + shape_text(a));
+  image.foreground.assign(bytes.data(), bytes.data() + bytes.size());
+  return image;
+}
+
+// Python data (dicts, lists, tuples, numbers, numpy arrays and scalars,
+// nested __geo_interface__) as JSON, for the library's GeoJSON reader.
+nlohmann::ordered_json json_from_python(const py::handle& obj, int depth) {
+  constexpr int kMaxDepth = 64;
+  if (depth > kMaxDepth) throw InputError("geometry: nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  if (obj.is_none()) return nullptr;
+  if (py::isinstance<py::bool_>(obj)) return obj.cast<bool>();
+  if (py::isinstance<py::int_>(obj)) {
+    try {
+      return obj.cast<std::int64_t>();
+    } catch (const py::cast_error&) {
+      return PyLong_AsDouble(obj.ptr());
+    }
+  }
+  if (py::isinstance<py::float_>(obj)) return obj.cast<double>();
+  if (py::isinstance<py::str>(obj)) return obj.cast<std::string>();
+  if (py::isinstance<py::dict>(obj)) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::object();
+    for (const auto& item : obj.cast<py::dict>()) {
+      out[py::str(item.first).cast<std::string>()] = json_from_python(item.second, depth + 1);
+    }
+    return out;
+  }
+  if (py::hasattr(obj, "__geo_interface__")) return json_from_python(obj.attr("__geo_interface__"), depth + 1);
+  if (py::isinstance<py::array>(obj) || py::hasattr(obj, "tolist")) return json_from_python(obj.attr("tolist")(), depth + 1);
+  if (py::isinstance<py::list>(obj) || py::isinstance<py::tuple>(obj)) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (const py::handle item : obj) out.push_back(json_from_python(item, depth + 1));
+    return out;
+  }
+  throw InputError("geometry: cannot read a value of type " + py::str(py::type::of(obj).attr("__name__")).cast<std::string>());
+}
+
+bool is_geometry(const py::handle& obj) {
+  return py::isinstance<py::dict>(obj) || (!py::isinstance<py::array>(obj) && py::hasattr(obj, "__geo_interface__"));
+}
+
+// (outer, holes) passed as one object, as load() and demo_shape() give it.
+bool is_ring_pair(const py::handle& obj) {
+  if (!(py::isinstance<py::tuple>(obj) || py::isinstance<py::list>(obj)) || py::len(obj) != 2) return false;
+  const py::object first = obj.cast<py::sequence>()[0];
+  if (py::isinstance<py::array>(first)) return py::reinterpret_borrow<py::array>(first).ndim() == 2;
+  try {
+    return py::module_::import("numpy").attr("asarray")(first).attr("ndim").cast<int>() == 2;
+  } catch (const py::error_already_set&) {
+    return false;
+  }
+}
+
+struct MemoryInput {
+  enum class Kind { Ready, Rings, Geometry, Mask } kind = Kind::Rings;
+  Shape shape;          // Ready
+  Polygon polygon;      // Rings
+  PolygonSet polygons;  // Geometry
+  Image image;          // Mask
+  MaskPlacement placement;
+};
+
+MemoryInput read_memory_input(const py::object& outer, const py::object& holes, const MaskPlacement& placement) {
+  MemoryInput in;
+  const bool no_holes = holes.is_none() || (py::isinstance<py::sequence>(holes) && py::len(holes) == 0);
+  if (py::isinstance<Shape>(outer)) {
+    if (!no_holes) throw InputError("holes: must be empty when outer is a Shape");
+    in.kind = MemoryInput::Kind::Ready;
+    in.shape = outer.cast<Shape>();
+  } else if (is_mask(outer, &placement)) {
+    if (!no_holes) throw InputError("holes: must be empty for a mask");
+    in.kind = MemoryInput::Kind::Mask;
+    in.image = image_from_mask(outer, placement);
+    in.placement = placement;
+  } else if (is_geometry(outer)) {
+    if (!no_holes) throw InputError("holes: must be empty for a geometry");
+    in.kind = MemoryInput::Kind::Geometry;
+    std::istringstream text(json_from_python(outer, 0).dump());
+    in.polygons = read_geojson(text, "");
+  } else if (no_holes && is_ring_pair(outer)) {
+    const auto pair = outer.cast<py::sequence>();
+    in.polygon = polygon_from(pair[0], pair[1]);
+  } else {
+    in.polygon = polygon_from(outer, holes);
+  }
+  return in;
+}
+
+// The traced mask placed by origin and pixel size: x = origin.x + column edge * pixel_size.x,
+// y likewise from the bottom row's lower edge (tracing puts y up, row 0 at the top).
+Polygon placed(Polygon p, const MaskPlacement& placement) {
+  if (placement.origin.x == 0 && placement.origin.y == 0 && placement.pixel_size.x == 1 && placement.pixel_size.y == 1)
+    return p;
+  for (std::size_t k = 0; k < p.boundary_count(); ++k) {
+    for (Point& v : p.boundary(k)) {
+      v = {placement.origin.x + v.x * placement.pixel_size.x, placement.origin.y + v.y * placement.pixel_size.y};
+    }
+  }
+  return p;
+}
+
+// Needs no Python: runs without the GIL.
+Shape shape_of(const MemoryInput& in) {
+  switch (in.kind) {
+    case MemoryInput::Kind::Ready: return in.shape;
+    case MemoryInput::Kind::Rings: return normalize(in.polygon);
+    case MemoryInput::Kind::Mask: return normalize(placed(trace(in.image), in.placement));
+    case MemoryInput::Kind::Geometry: break;
+  }
+  if (in.polygons.size() == 1) return normalize(in.polygons.front());
+  // Several polygons are decomposed only when normalisation makes them one shape.
+  std::vector<Shape> pieces;
+  for (const Polygon& p : in.polygons) {
+    for (Shape& s : normalize_all(p, {true})) pieces.push_back(std::move(s));
+  }
+  if (pieces.size() == 1) return std::move(pieces.front());
+  throw InputError("the geometry holds " + std::to_string(in.polygons.size()) + " polygons, " +
+                   std::to_string(pieces.size()) +
+                   " pieces apart; decompose each on its own (decompose_many(list(geometry.geoms)))");
+}
+
+// nullopt for what shape_from() reads itself: a Shape, or rings.
+std::optional<Shape> shape_from_memory(const py::object& outer, const py::object& holes, const MaskPlacement* placement) {
+  const MaskPlacement none;
+  if (!is_mask(outer, placement) && !is_geometry(outer) && !is_ring_pair(outer)) return std::nullopt;
+  const MemoryInput in = read_memory_input(outer, holes, placement ? *placement : none);
+  py::gil_scoped_release unlocked;
+  return shape_of(in);
+}
+
 // ---------------------------------------------------------------- entry points
 
 // The preset's options, then every argument that is not None over them.
-PyDecomposition run_decompose(const py::object& outer, const py::object& holes, const py::object& alpha,
-                              const py::object& tau, const py::object& method, const py::object& steps,
-                              const py::object& solver, const py::object& engine, const py::object& alphas,
-                              const py::object& max_cuts, const py::object& acd_measure, const std::string& preset) {
-  PyDecomposition d;
-  d.options = preset_options(parse_preset(preset));
-  if (!method.is_none()) d.options.method = method_from(method.cast<std::string>());
-  d.options.features = feature_options(d.options.features, alpha, steps, alphas, engine);
+Options decompose_options(const py::object& alpha, const py::object& tau, const py::object& method,
+                          const py::object& steps, const py::object& solver, const py::object& engine,
+                          const py::object& alphas, const py::object& max_cuts, const py::object& acd_measure,
+                          const std::string& preset) {
+  Options o = preset_options(parse_preset(preset));
+  if (!method.is_none()) o.method = method_from(method.cast<std::string>());
+  o.features = feature_options(o.features, alpha, steps, alphas, engine);
   if (!tau.is_none()) {
     const double t = finite_number(tau, "tau");
     require_tau(t);
-    d.options.decompose.tau = d.options.acd.tau = t;
+    o.decompose.tau = o.acd.tau = t;
   }
-  if (!solver.is_none()) d.options.decompose.solver = solver_from(solver.cast<std::string>());
-  if (!max_cuts.is_none()) d.options.decompose.max_cuts = py::cast<int>(max_cuts);
-  if (!acd_measure.is_none()) d.options.acd.measure = acd_measure_from_name(acd_measure.cast<std::string>());
-  d.shape = shape_from(outer, holes);
+  if (!solver.is_none()) o.decompose.solver = solver_from(solver.cast<std::string>());
+  if (!max_cuts.is_none()) o.decompose.max_cuts = py::cast<int>(max_cuts);
+  if (!acd_measure.is_none()) o.acd.measure = acd_measure_from_name(acd_measure.cast<std::string>());
+  return o;
+}
+
+MaskPlacement mask_placement(const py::object& background, const py::object& origin, const py::object& pixel_size);
+
+PyDecomposition run_decompose(const py::object& outer, const py::object& holes, const py::object& alpha,
+                              const py::object& tau, const py::object& method, const py::object& steps,
+                              const py::object& solver, const py::object& engine, const py::object& alphas,
+                              const py::object& max_cuts, const py::object& acd_measure, const std::string& preset,
+                              const py::object& background, const py::object& origin, const py::object& pixel_size) {
+  PyDecomposition d;
+  d.options = decompose_options(alpha, tau, method, steps, solver, engine, alphas, max_cuts, acd_measure, preset);
+  const MaskPlacement placement = mask_placement(background, origin, pixel_size);
+  d.shape = shape_from(outer, holes, &placement);
   py::gil_scoped_release unlocked;
   d.result = decompose(d.shape, d.options);
   return d;
@@ -338,6 +580,199 @@ py::list run_load(const py::object& path, const py::object& format, bool invert,
     polygons = load(file, o);
   }
   return polygons_to(polygons);
+}
+
+// ---------------------------------------------------------------- results as parts and GeoJSON
+// The parts themselves (Part, Components) live in alphadecomp/_geo.py, as
+// tuples that also speak __geo_interface__; the figures come from the library.
+
+const std::vector<Part>& parts_of(const PyDecomposition& d) {
+  if (!d.parts) d.parts = describe_parts(d.shape, d.result.decomposition);
+  return *d.parts;
+}
+
+py::object components_to(const PyDecomposition& d) {
+  const py::module_ geo = py::module_::import("alphadecomp._geo");
+  const py::object part = geo.attr("Part");
+  py::list parts;
+  const std::vector<Part>& ps = parts_of(d);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    parts.append(part(ring_to(ps[i].polygon.outer), holes_to(ps[i].polygon), i, ps[i].area, ps[i].concavity,
+                      py::cast(ps[i].cuts), polygon_to(ps[i].simple)));
+  }
+  return geo.attr("Components")(parts);
+}
+
+// Python values as JSON text, for PartSource.
+std::string json_text(const py::object& value) {
+  if (value.is_none()) return "";
+  return json_from_python(value, 0).dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
+py::object to_geojson(const PyDecomposition& d, const py::object& properties, const py::object& id) {
+  if (!properties.is_none() && !py::isinstance<py::dict>(properties)) throw InputError("properties: expected a dict");
+  const std::string text = "{\"type\":\"FeatureCollection\",\"features\":[" +
+                           part_features(parts_of(d), {json_text(id), json_text(properties)}) + "]}";
+  return py::module_::import("json").attr("loads")(text);
+}
+
+py::dict shape_geo_interface(const Shape& s) {
+  py::list rings;
+  for (std::size_t k = 0; k < s.polygon.boundary_count(); ++k) {
+    py::list ring;
+    for (const Point& p : s.polygon.boundary(k)) ring.append(py::make_tuple(p.x, p.y));
+    ring.append(ring[0]);
+    rings.append(ring);
+  }
+  py::dict g;
+  g["type"] = "Polygon";
+  g["coordinates"] = rings;
+  return g;
+}
+
+void bind_geo(py::module_& m) {
+  auto decomposition = py::reinterpret_borrow<py::class_<PyDecomposition>>(m.attr("Decomposition"));
+  decomposition
+      .def("to_geojson", &to_geojson, py::arg("properties") = py::none(), py::arg("id") = py::none(),
+           "A GeoJSON FeatureCollection (a dict), one Polygon feature per part, with properties 'part' (its index),\n"
+           "'area', 'concavity' (its own, a fraction of D; None for a part with holes) and 'cuts' (ids into\n"
+           "result.cuts on its boundary). properties (a dict) and id are given to every feature, as batch does\n"
+           "with a source feature's; a property named like one of those four is kept as 'source_<name>'.")
+      .def_property_readonly("__geo_interface__", [](const PyDecomposition& d) {
+            return to_geojson(d, py::none(), py::none());
+          }, "to_geojson(): geopandas.GeoDataFrame.from_features(result) takes it")
+      .def("plot", [](const py::object& self, const py::object& ax) {
+            return py::module_::import("alphadecomp._geo").attr("plot")(self, ax);
+          }, py::arg("ax") = py::none(),
+          "Draws the parts, cuts and pocket minima with matplotlib on `ax` (None: the current Axes); returns the Axes.");
+  auto shape = py::reinterpret_borrow<py::class_<Shape>>(m.attr("Shape"));
+  shape.def_property_readonly("__geo_interface__", &shape_geo_interface, "the normalised polygon as a GeoJSON Polygon");
+}
+
+// ---------------------------------------------------------------- many shapes at once
+// Items are converted one after the other with the GIL held, then traced,
+// normalised and decomposed on `jobs` threads without it. The calling thread
+// waits, looking for Ctrl-C now and then.
+
+// The Python exception that the module's translators make of `error`.
+py::object python_error(const std::exception_ptr& error) {
+  const py::cpp_function thrower([error] { std::rethrow_exception(error); });
+  try {
+    thrower();
+  } catch (py::error_already_set& e) {
+    return e.value();
+  }
+  return py::none();
+}
+
+// The item's index in the message, so that one error among thousands is found.
+std::exception_ptr name_item(std::size_t i, std::exception_ptr error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const InputError& e) {
+    const std::string where = "items[" + std::to_string(i) + "]";
+    return std::make_exception_ptr(InputError(where + ": " + e.message(), e.file(), e.line(), e.vertex()));
+  } catch (...) {
+    return error;
+  }
+}
+
+py::list run_decompose_many(const py::iterable& items, int jobs, const std::string& on_error,
+                            const py::object& alpha, const py::object& tau, const py::object& method,
+                            const py::object& steps, const py::object& solver, const py::object& engine,
+                            const py::object& alphas, const py::object& max_cuts, const py::object& acd_measure,
+                            const std::string& preset, const py::object& background, const py::object& origin,
+                            const py::object& pixel_size) {
+  if (on_error != "raise" && on_error != "return") throw InputError("on_error: '" + on_error + "' is not one of raise, return");
+  if (jobs < 0) throw InputError("jobs: must be >= 0 (0: all cores)");
+  const Options options = decompose_options(alpha, tau, method, steps, solver, engine, alphas, max_cuts, acd_measure, preset);
+  const MaskPlacement placement = mask_placement(background, origin, pixel_size);
+  const py::list no_holes;
+
+  std::vector<MemoryInput> inputs;
+  std::vector<std::exception_ptr> errors;
+  for (const py::handle item : items) {
+    errors.emplace_back();
+    inputs.emplace_back();
+    try {
+      inputs.back() = read_memory_input(py::reinterpret_borrow<py::object>(item), no_holes, placement);
+    } catch (const py::error_already_set&) {
+      throw;
+    } catch (...) {
+      errors.back() = name_item(errors.size() - 1, std::current_exception());
+    }
+  }
+  const std::size_t n = inputs.size();
+  // With on_error='raise' nothing past the first failure is needed; items
+  // start in order, so every item before it has run when it is found.
+  std::atomic<std::size_t> limit{n};
+  if (on_error == "raise") {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (errors[i]) {
+        limit = i;
+        break;
+      }
+    }
+  }
+  std::vector<PyDecomposition> results(n);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> interrupted{false};
+  std::mutex m;
+  std::condition_variable finished;
+  int running = 0;
+  auto work = [&] {
+    for (std::size_t i; !interrupted && (i = next++) < limit;) {
+      if (errors[i]) continue;  // could not be read
+      try {
+        results[i].shape = shape_of(inputs[i]);
+        results[i].options = options;
+        results[i].result = decompose(results[i].shape, options);
+      } catch (...) {
+        errors[i] = name_item(i, std::current_exception());
+        if (on_error == "raise") {
+          std::size_t l = limit;
+          while (i < l && !limit.compare_exchange_weak(l, i)) {
+          }
+        }
+      }
+    }
+    std::lock_guard lock(m);
+    --running;
+    finished.notify_all();
+  };
+  {
+    py::gil_scoped_release unlocked;
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t threads = std::min<std::size_t>(jobs == 0 ? cores : static_cast<unsigned>(jobs), std::max<std::size_t>(n, 1));
+    std::vector<std::thread> pool;
+    running = static_cast<int>(threads);
+    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(work);
+    std::unique_lock lock(m);
+    while (!finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return running == 0; })) {
+      lock.unlock();
+      {
+        py::gil_scoped_acquire locked;
+        if (PyErr_CheckSignals() != 0) interrupted = true;
+      }
+      lock.lock();
+      if (interrupted) break;
+    }
+    lock.unlock();
+    for (std::thread& t : pool) t.join();
+  }
+  if (interrupted) throw py::error_already_set();
+
+  py::list out;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!errors[i]) {
+      out.append(py::cast(std::move(results[i])));
+    } else if (on_error == "raise") {
+      std::rethrow_exception(errors[i]);
+    } else {
+      out.append(python_error(errors[i]));
+    }
+  }
+  return out;
 }
 
 // ---------------------------------------------------------------- bindings
@@ -420,9 +855,9 @@ void bind_parts(py::module_& m) {
 void bind_results(py::module_& m) {
   py::class_<PyDecomposition>(m, "Decomposition", "What decompose() returns.")
       .def_readonly("shape", &PyDecomposition::shape, "the normalised input; indices refer to it")
-      .def_property_readonly("components", [](const PyDecomposition& d) {
-            return polygons_to(d.result.decomposition.components);
-          }, "list of (outer, holes), outer an N x 2 array, holes a list of such arrays")
+      .def_property_readonly("components", &components_to,
+                             "the parts: a Components list of Part, each (outer, holes) with outer an N x 2 array and\n"
+                             "holes a list of such arrays, and __geo_interface__, to_shapely(), area, concavity, cuts")
       .def_property_readonly("cuts", [](const PyDecomposition& d) { return d.result.decomposition.cuts; })
       .def_property_readonly("refined", [](const PyDecomposition& d) -> py::object {
             const Polygon& r = d.result.decomposition.refined;
@@ -522,18 +957,38 @@ void bind_functions(py::module_& m) {
         py::arg("tau") = py::none(), py::arg("method") = py::none(), py::arg("steps") = py::none(),
         py::arg("solver") = py::none(), py::arg("engine") = py::none(), py::arg("alphas") = py::none(),
         py::arg("max_cuts") = py::none(), py::arg("acd_measure") = py::none(),
-        py::arg("preset") = to_string(kDefaultPreset),
+        py::arg("preset") = to_string(kDefaultPreset), py::kw_only(), py::arg("background") = py::none(),
+        py::arg("origin") = py::none(), py::arg("pixel_size") = py::none(),
         "The alpha-decomposition (method='alpha') or the ACD baseline (method='acd') of a polygon.\n\n"
+        "outer: the shape. An N x 2 array of the outer ring (holes: a list of such arrays), or (outer, holes)\n"
+        "in one; a Shape from normalize(); a 2-D numpy mask (bool, integers or floats; every value other than\n"
+        "`background`, default 0, is shape), traced like an image file: row 0 at the top, y up, pixel (row r,\n"
+        "column c) covering x in origin.x + [c, c+1] * pixel_size, y in origin.y + [H-r-1, H-r] * pixel_size\n"
+        "(origin (0, 0) and pixel_size 1 by default; pixel_size may be an (x, y) pair); an N x 2 array of\n"
+        "numbers is a ring unless background, origin or pixel_size is given. Or a geometry: any object with\n"
+        "__geo_interface__ (shapely) or a GeoJSON dict (Polygon, MultiPolygon, Feature, ...), read like a\n"
+        ".geojson file; several polygons that stay apart are refused (decompose each).\n\n"
         "preset: 'paper' (the paper's parameters) or 'natural' (cuts closer to people's); every other\n"
         "argument left at None takes the preset's value (paper: alpha (0.05, 1) in 8 steps, tau 0.05,\n"
         "solver 'dp', engine 'medial', max_cuts -1, acd_measure 'sl').\n"
-        "outer: N x 2 array (or a Shape from normalize()); holes: list of N x 2 arrays.\n"
         "alpha: (min, max) sampled geometrically in `steps` samples (0: continuous), or one number;\n"
         "alphas: explicit samples, overriding alpha. tau: concavity tolerance, a fraction of D.\n"
         "solver: 'dp' (Eqs. 4-5) or 'exact' (GLPK). engine: 'medial' or 'convolution'.\n"
         "max_cuts: knapsack capacity, -1 = automatic.\n"
         "acd_measure: for method='acd', 'sl' (straight line to the bridge), 'sp' (shortest path inside\n"
         "the pocket) or 'hybrid'.");
+
+  m.def("decompose_many", &run_decompose_many, py::arg("items"), py::arg("jobs") = 0, py::kw_only(),
+        py::arg("on_error") = "raise", py::arg("alpha") = py::none(), py::arg("tau") = py::none(),
+        py::arg("method") = py::none(), py::arg("steps") = py::none(), py::arg("solver") = py::none(),
+        py::arg("engine") = py::none(), py::arg("alphas") = py::none(), py::arg("max_cuts") = py::none(),
+        py::arg("acd_measure") = py::none(), py::arg("preset") = to_string(kDefaultPreset),
+        py::arg("background") = py::none(), py::arg("origin") = py::none(), py::arg("pixel_size") = py::none(),
+        "decompose() of every item on `jobs` threads (0: all cores), the GIL released; a list of Decomposition\n"
+        "in input order, whatever the number of threads. Each item is what decompose() takes as `outer`:\n"
+        "(outer, holes), a ring, a Shape, a mask, a geometry. The options apply to every item.\n"
+        "on_error='raise' raises the first failure in input order (its message starts with items[i]);\n"
+        "'return' puts the exception in the failed item's place and goes on.");
 
   m.def("features", &run_features, py::arg("outer"), py::arg("holes") = no_holes,
         py::arg("alpha") = py::make_tuple(0.05, 1.0), py::arg("steps") = py::none(), py::arg("tau") = 0.05,
@@ -556,7 +1011,7 @@ void bind_functions(py::module_& m) {
 
 }  // namespace
 
-PYBIND11_MODULE(alphadecomp, m) {
+PYBIND11_MODULE(_core, m) {
   m.doc() = "alpha-decomposition of polygons into natural parts (Lu, Lien, Ghosh, Amato, C&G 36, 2012)";
   m.attr("__version__") = ALPHADECOMP_VERSION;
 
@@ -573,5 +1028,6 @@ PYBIND11_MODULE(alphadecomp, m) {
   bind_shape(m);
   bind_parts(m);
   bind_results(m);
+  bind_geo(m);
   bind_functions(m);
 }

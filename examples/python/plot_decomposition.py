@@ -9,7 +9,7 @@ Each component gets its own colour, the cuts are drawn in black and the
 pocket minima as red dots whose size grows with their concavity; the
 intolerable ones (concavity > tau) are filled, and those far below tau are left out.
 """
-# %% Imports: the module is built into <build>/python; put that on PYTHONPATH.
+# %% Imports: `pip install .` installs the module; or put <build>/python on PYTHONPATH.
 import argparse
 import os
 import sys
@@ -19,8 +19,6 @@ import matplotlib
 if not os.environ.get("DISPLAY") and "MPLBACKEND" not in os.environ:
     matplotlib.use("Agg")  # headless: write the file, open no window
 import matplotlib.pyplot as plt
-from matplotlib.patches import PathPatch
-from matplotlib.path import Path
 
 import alphadecomp
 
@@ -34,36 +32,9 @@ def load_shape(source):
     return max(polygons, key=lambda p: alphadecomp.normalize(*p).area)
 
 
-def polygon_path(outer, holes):
-    """One matplotlib Path with the holes, so that they stay unfilled."""
-    vertices, codes = [], []
-    for ring in [outer, *holes]:
-        vertices.extend(ring.tolist() + [ring[0].tolist()])
-        codes.extend([Path.MOVETO] + [Path.LINETO] * (len(ring) - 1) + [Path.CLOSEPOLY])
-    return Path(vertices, codes)
-
-
-# %% The picture.
+# %% The picture: result.plot() draws the parts, cuts and minima; a title says what it shows.
 def plot(result, ax):
-    colours = plt.get_cmap("tab20").colors
-    for i, (outer, holes) in enumerate(result.components):
-        ax.add_patch(PathPatch(polygon_path(outer, holes), facecolor=colours[i % len(colours)],
-                               edgecolor="#222", linewidth=0.8, alpha=0.9))
-    for (ax_, ay), (bx, by) in result.cut_segments:
-        ax.plot([ax_, bx], [ay, by], color="black", linewidth=1.6, zorder=3)
-    # Minima far below tau (pixel staircases) would only clutter the picture.
-    for m in result.pocket_minima:
-        if m.concavity < 0.2 * result.tau:
-            continue
-        intolerable = m.concavity > result.tau
-        ax.scatter(*m.point, s=8 + 800 * m.concavity, zorder=2, linewidths=1,
-                   facecolors="red" if intolerable else "none", edgecolors="red")
-    d = result.shape.diameter
-    outer = result.shape.outer
-    pad = 0.03 * d
-    ax.set_xlim(outer[:, 0].min() - pad, outer[:, 0].max() + pad)
-    ax.set_ylim(outer[:, 1].min() - pad, outer[:, 1].max() + pad)
-    ax.set_aspect("equal")  # shape coordinates are y-up, like matplotlib's
+    result.plot(ax)
     ax.set_axis_off()
     t = result.timings
     ax.set_title(f"{len(result.components)} components, {len(result.cuts)} cuts, "
