@@ -8,12 +8,22 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
-option(ALPHADECOMP_TESTS "Build the tests" ON)
-option(ALPHADECOMP_BENCH "Build the benchmarks" ON)
+# `pip install .` (scikit-build, setup.py) builds the Python package: the
+# module and the CLI, each with the library linked in statically, and nothing
+# else (no tests, no benchmarks, no C++ headers or CMake package).
+if(SKBUILD)
+  set(_default_extras OFF)
+  set(_default_shared OFF)
+else()
+  set(_default_extras ON)
+  set(_default_shared ON)
+endif()
+option(ALPHADECOMP_TESTS "Build the tests" ${_default_extras})
+option(ALPHADECOMP_BENCH "Build the benchmarks" ${_default_extras})
 option(ALPHADECOMP_SANITIZE "Build with ASan and UBSan" OFF)
 # Shared by default: the heavy dependencies (CGAL, Boost, Clipper, GLPK, stb)
 # stay private to the library, so an installed package needs none of them.
-option(BUILD_SHARED_LIBS "Build the library as a shared object" ON)
+option(BUILD_SHARED_LIBS "Build the library as a shared object" ${_default_shared})
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -111,6 +121,10 @@ endif()
 
 # ---------------------------------------------------------------- install
 include(GNUInstallDirs)
+if(SKBUILD)
+  # bin/ of the wheel's data: pip puts the CLI beside the interpreter (venv/bin, ~/.local/bin).
+  install(TARGETS alphadecomp_cli RUNTIME DESTINATION bin)
+else()
 include(CMakePackageConfigHelpers)
 set_target_properties(alphadecomp_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS alphadecomp EXPORT alphadecompTargets
@@ -128,6 +142,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/alphadecompConfigVersion.
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/alphadecompConfig.cmake ${PROJECT_BINARY_DIR}/alphadecompConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/alphadecomp)
+endif()
 
 if(ALPHADECOMP_TESTS)
   # Installs into the build tree, then builds examples/cpp against the

@@ -10,6 +10,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   chromium
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  python3-skbuild python3-setuptools python3-wheel python3-pip python3-venv
+  python3-shapely python3-pil parallel
 )
 
 missing=()
