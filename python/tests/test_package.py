@@ -87,8 +87,10 @@ def copy_sources(dest):
 
 
 def clean_env(**extra):
-    """No PYTHONPATH to the build tree, no network for pip."""
+    """No PYTHONPATH to the build tree, no network for pip; the build as parallel as the cores (ninja
+    would start two jobs more)."""
     env = {k: v for k, v in os.environ.items() if not k.startswith(("PYTHON", "PIP_", "VIRTUAL_ENV"))}
+    env.setdefault("CMAKE_BUILD_PARALLEL_LEVEL", str(len(os.sched_getaffinity(0))))
     env.update(PIP_NO_INDEX="1", PIP_DISABLE_PIP_VERSION_CHECK="1", PYTHONDONTWRITEBYTECODE="1", **extra)
     return env
 
