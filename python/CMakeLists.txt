@@ -73,12 +73,13 @@ if(ALPHADECOMP_TESTS)
       ENVIRONMENT "${sanitizer_env}${_py_test_env}")
     # `pip install .` into a venv and for the user, from a copy of the
     # sources: a build of its own (library, module, CLI), kept in
-    # <build>/pip-install/src/_skbuild so that a rerun is incremental.
+    # <build>/pip-install/src/_skbuild so that a rerun is incremental. About
+    # 9 CPU minutes cold; the timeout allows for a machine shared with builds.
     if(NOT ALPHADECOMP_SANITIZE)
       add_test(NAME python_pip_install
         COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_package.py -k pip
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-      set_tests_properties(python_pip_install PROPERTIES TIMEOUT 3600
+      set_tests_properties(python_pip_install PROPERTIES TIMEOUT 5400
         ENVIRONMENT "${_py_test_env};ALPHADECOMP_PIP_TEST_DIR=${PROJECT_BINARY_DIR}/pip-install")
     endif()
   else()
