@@ -19,6 +19,7 @@
 
 #include "alphadecomp/html.hpp"
 #include "alphadecomp/limits.hpp"
+#include "alphadecomp/parts.hpp"
 #include "io/io_detail.hpp"
 
 namespace alphadecomp {
@@ -49,12 +50,42 @@ std::string group_of(const fs::path& p) {
   return parent.empty() ? "inputs" : parent;
 }
 
+// The features of a .geojson file, or nothing when it cannot be read as
+// GeoJSON; then it stays one input, and loading it reports why.
+std::vector<GeoJsonFeature> geojson_features(const fs::path& p) {
+  if (io_detail::to_lower(p.extension().string()) != ".geojson") return {};
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return {};
+  try {
+    return read_geojson_features(in, p.string());
+  } catch (const InputError&) {
+    return {};
+  }
+}
+
 void add_path(const fs::path& p, std::vector<BatchInput>& out) {
   BatchInput in;
   in.source = p.string();
   in.name = p.stem().string();
   in.group = group_of(p);
-  out.push_back(std::move(in));
+  std::vector<GeoJsonFeature> features = geojson_features(p);
+  if (features.size() == 1) {
+    in.feature = std::make_shared<const GeoJsonFeature>(std::move(features.front()));
+    features.clear();
+  }
+  if (features.empty()) {
+    out.push_back(std::move(in));
+    return;
+  }
+  // A FeatureCollection: every feature is a shape of its own.
+  in.group = in.name;
+  in.in_collection = true;
+  for (GeoJsonFeature& f : features) {
+    BatchInput member = in;
+    member.name = in.name + "-" + std::to_string(f.index);
+    member.feature = std::make_shared<const GeoJsonFeature>(std::move(f));
+    out.push_back(std::move(member));
+  }
 }
 
 void add_arg(const std::string& arg, std::vector<BatchInput>& out, int depth, std::uint64_t max_list_bytes) {
@@ -149,6 +180,11 @@ std::string trim(const std::string& s) {
 }
 
 PolygonSet load_input(const BatchInput& input, const LoadOptions& lo, LoadReport& report) {
+  if (input.feature) {
+    if (input.feature->error) std::rethrow_exception(input.feature->error);
+    io_detail::enforce_vertex_limit(input.feature->polygons, lo.max_vertices, input_label(input));
+    return input.feature->polygons;
+  }
   if (!input.inline_geometry) {
     // A path cannot hold one; the file system would see only its first part.
     if (input.source.find('\0') != std::string::npos)
@@ -161,6 +197,8 @@ PolygonSet load_input(const BatchInput& input, const LoadOptions& lo, LoadReport
   report.read_ms = ms_since(t0);
   return out;
 }
+
+PartSource part_source(const BatchInput& input) { return {input.feature->id, input.feature->properties}; }
 
 // RFC 4180, with OWASP's rule against CSV injection: a cell that starts
 // with = + - @ (or a tab or CR) would be a formula to a spreadsheet, so it
@@ -194,6 +232,12 @@ std::vector<BatchInput> expand_inputs(const std::vector<std::string>& args, std:
   return out;
 }
 
+std::string input_label(const BatchInput& input) {
+  if (input.inline_geometry) return input.name;
+  if (input.in_collection) return input.source + "#features[" + std::to_string(input.feature->index) + "]";
+  return input.source;
+}
+
 BatchInput stream_input(const std::string& raw, std::size_t line_number) {
   BatchInput in;
   in.source = trim(raw);
@@ -218,7 +262,7 @@ BatchInput stream_input(const std::string& raw, std::size_t line_number) {
 ShapeOutcome run_shape(const BatchInput& input, const BatchOptions& options) {
   ShapeOutcome o;
   o.input = input;
-  const std::string label = input.inline_geometry ? input.name : input.source;
+  const std::string label = input_label(input);
   try {
     const auto t0 = std::chrono::steady_clock::now();
     LoadReport report;
@@ -254,6 +298,16 @@ ShapeOutcome run_shape(const BatchInput& input, const BatchOptions& options) {
     ro.timing = options.timing;
     const LeftOut left_out{report.components_left_out, static_cast<double>(report.pixels_left_out)};
     if (options.svg) o.svg = decomposition_svg(pieces, options.options.decompose.tau);
+    if (input.feature) {
+      // The parts of every piece, numbered on from one piece to the next.
+      std::vector<Part> parts;
+      for (const PieceResult& piece : pieces) {
+        std::vector<Part> more = describe_parts(piece.shape, piece.decomposition);
+        restore_input_vertices(more, piece.shape.grid, polygons);
+        for (Part& p : more) parts.push_back(std::move(p));
+      }
+      o.parts_geojson = part_features(parts, part_source(input));
+    }
     timing.total = ms_since(t0);
     o.json = decomposition_json(label, pieces, options.options, timing, left_out, ro);
     o.timing = timing;
@@ -276,7 +330,10 @@ ShapeOutcome run_shape(const BatchInput& input, const BatchOptions& options) {
     o.exit_code = 1;
     o.error = label + ": internal error: " + e.what();
   }
-  if (!o.ok) o.json = error_json(label, o.error);
+  if (!o.ok) {
+    o.json = error_json(label, o.error);
+    if (input.feature) o.parts_geojson = failed_feature(part_source(input), o.error);
+  }
   return o;
 }
 

@@ -105,13 +105,13 @@ Format format_from_name(const std::string& name) {
   throw InputError("unknown format " + io_detail::quote_token(name) + " (known: auto poly wkt geojson json image)");
 }
 
-namespace {
-
-void enforce_vertex_limit(const PolygonSet& polygons, std::size_t limit, const std::string& name) {
+void io_detail::enforce_vertex_limit(const PolygonSet& polygons, std::size_t limit, const std::string& name) {
   std::size_t n = 0;
   for (const Polygon& p : polygons) n += p.vertex_count();
   check_vertex_count(n, limit, name);
 }
+
+namespace {
 
 PolygonSet load_unchecked(const std::string& path, const LoadOptions& options, LoadReport& report) {
   const bool from_stdin = path == "-";
@@ -140,7 +140,7 @@ PolygonSet load(const std::string& path, const LoadOptions& options) {
 
 PolygonSet load(const std::string& path, const LoadOptions& options, LoadReport& report) {
   PolygonSet polygons = load_unchecked(path, options, report);
-  enforce_vertex_limit(polygons, options.max_vertices, path == "-" ? "<stdin>" : path);
+  io_detail::enforce_vertex_limit(polygons, options.max_vertices, path == "-" ? "<stdin>" : path);
   return polygons;
 }
 
