@@ -578,7 +578,7 @@ Shape shape_of(const MemoryInput& in) {
   // Several polygons are decomposed only when normalisation makes them one shape.
   std::vector<Shape> pieces;
   for (const Polygon& p : in.polygons) {
-    for (Shape& s : normalize_all(p, {true})) pieces.push_back(std::move(s));
+    for (Shape& s : normalize_all(p)) pieces.push_back(std::move(s));
   }
   if (pieces.size() == 1) return std::move(pieces.front());
   throw InputError("the geometry holds " + std::to_string(in.polygons.size()) + " polygons, " +

@@ -109,7 +109,7 @@ std::string pipeline_output(const fs::path& input) {
   ro.timing = false;
   std::string out;
   try {
-    for (const Shape& shape : normalize_all(fuzz::polygon_from_bytes(bytes, text.size()), {true})) {
+    for (const Shape& shape : normalize_all(fuzz::polygon_from_bytes(bytes, text.size()))) {
       const Result r = decompose(shape, options);
       out += decomposition_json(input.filename().string(), shape, r.features, options, r.decomposition, r.timing, ro);
     }
