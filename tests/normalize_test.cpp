@@ -318,6 +318,27 @@ TEST(NormalizeProperty, RandomSelfIntersectingPolygonsRunThroughBothEngines) {
   }
 }
 
+// One ring of 2000 random points crosses itself about 10^5 times; its repair
+// has some 80,000 vertices and as many contacts between its holes. Nudging
+// opens nearly all of them: where it leaves one, only that one is closed
+// with a square. Closing every contact with a square once doubled the
+// vertex count (to 166,684 on such a ring) and took minutes.
+TEST(NormalizeProperty, ARandomRingOfTwoThousandPointsKeepsTheSizeOfItsRepair) {
+  std::mt19937 rng(2000);
+  std::uniform_int_distribution<int> coord(0, 100000);
+  Polygon p;
+  for (int i = 0; i < 2000; ++i) p.outer.push_back({static_cast<double>(coord(rng)), static_cast<double>(coord(rng))});
+  const std::vector<Shape> shapes = normalize_all(p);
+  std::size_t vertices = 0;
+  for (const Shape& s : shapes) {
+    vertices += s.polygon.outer.size();
+    for (const Ring& h : s.polygon.holes) vertices += h.size();
+    EXPECT_TRUE(crossing_edges(s.polygon).empty());
+  }
+  EXPECT_GT(vertices, 40000u);
+  EXPECT_LT(vertices, 100000u);
+}
+
 // The regression files of self-touching outlines: each keeps its whole area,
 // as one piece where the outline touches or crosses itself at a point, and as
 // separate pieces where its lobes meet only along a zero-width corridor.

@@ -43,6 +43,12 @@ inline bool segments_meet(const IPoint& a, const IPoint& b, const IPoint& c, con
          (d4 == 0 && in_box(a, b, d));
 }
 
+// Whether a-b and c-d cross at a point interior to both.
+inline bool segments_cross(const IPoint& a, const IPoint& b, const IPoint& c, const IPoint& d) {
+  auto sign = [](i64 v) { return (v > 0) - (v < 0); };
+  return sign(orient(a, b, c)) * sign(orient(a, b, d)) < 0 && sign(orient(c, d, a)) * sign(orient(c, d, b)) < 0;
+}
+
 // Whether p lies closer than one grid step to the segment a-b without
 // touching it. Only the foot of p inside the segment counts: an end point is
 // a grid point, at least a whole step from p unless it is p.

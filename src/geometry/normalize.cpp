@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -293,14 +294,19 @@ class Nudge {
   double mx_ = 0, my_ = 0, shortest_ = 0;
 };
 
+std::pair<IPoint, IPoint> edge_of(const sweep::Rings& rings, const EdgeRef& e) {
+  const IRing& r = *rings[static_cast<std::size_t>(e.boundary)];
+  const auto i = static_cast<std::size_t>(e.index);
+  return {r[i], r[i + 1 == r.size() ? 0 : i + 1]};
+}
+
 // The contacts within a piece: edges that meet, and vertices within a grid
 // step of an edge, a gap the medial engine cannot resolve (see
 // sweep::close_pairs); both are opened the same way.
 std::vector<std::pair<EdgeRef, EdgeRef>> contact_pairs(const sweep::Rings& rings) {
-  auto pairs = sweep::meeting_edges(rings, kEveryPair);
-  const auto close = sweep::close_pairs(rings, kEveryPair);
-  pairs.insert(pairs.end(), close.begin(), close.end());
-  return pairs;
+  sweep::Contacts c = sweep::contacts(rings);
+  c.meeting.insert(c.meeting.end(), c.close.begin(), c.close.end());
+  return c.meeting;
 }
 
 // Of the endpoints f0, f1, e0, e1 (0..3), the one closest to the other
@@ -325,8 +331,14 @@ int endpoint_within_a_step(const IPoint& e0, const IPoint& e1, const IPoint& f0,
 // apart), so each touching vertex moves one grid step (2^-27 of the extent)
 // into P's interior angle there, which opens the contact into a neck.
 void separate_touching(IPolygon& p) {
-  for (int round = 0; round < 8; ++round) {
+  // Rounds go on while they leave fewer contacts than before (a vertex that
+  // waits, or a new contact a step made, takes another); contacts that steps
+  // only shuffle around end them.
+  std::size_t fewest = std::numeric_limits<std::size_t>::max();
+  for (int round = 0, idle = 0; round < 16 && idle < 3; ++round) {
     const auto pairs = contact_pairs(sweep::rings_of(p));
+    idle = pairs.size() < fewest ? 0 : idle + 1;
+    fewest = std::min(fewest, pairs.size());
     if (pairs.empty()) return;
     std::vector<std::pair<int, int>> moves;  // (boundary, vertex)
     for (const auto& [e, f] : pairs) {
@@ -388,12 +400,57 @@ void separate_touching(IPolygon& p) {
       nudges.back().second.candidates(candidates);
     }
     const Locations where(before, std::move(candidates));
+    // A vertex no step can free stays where it is: the others still move, so
+    // that closing with squares (see open_contacts) is left only the
+    // contacts nudging cannot open.
+    std::optional<GeometryError> stuck;
+    std::set<std::pair<i64, i64>> targets;
+    std::set<std::pair<int, int>> far;  // vertices that stepped along the bisector
+    auto key = [](const IPoint& q) { return std::pair{q.x, q.y}; };
     for (const auto& [vertex, nudge] : nudges) {
       const auto [k, i] = vertex;
+      const IRing& r = ring_of(before, k);
+      const auto at = static_cast<std::size_t>(i);
+      const IPoint v = r[at];
       const IPoint to = nudge.target(where);
-      if (to == ring_of(before, k)[static_cast<std::size_t>(i)]) throw GeometryError("cannot separate boundaries that touch", k, i);
-      ring_of(p, k)[static_cast<std::size_t>(i)] = to;
+      if (to == v) {
+        if (!stuck) stuck.emplace("cannot separate boundaries that touch", k, i);
+        continue;
+      }
+      // Two vertices stepping onto one point would touch there again: the
+      // second waits for the next round.
+      if (!targets.insert(key(to)).second) continue;
+      ring_of(p, k)[at] = to;
+      if (std::abs(to.x - v.x) > 1 || std::abs(to.y - v.y) > 1) far.insert({k, i});
     }
+    // A step along the bisector can reach across an edge that is no part of
+    // the contact: such a step is taken back (the vertex counts as stuck).
+    // Steps to a neighbour need no check: each lands strictly inside P as it
+    // was, never where another vertex was.
+    for (bool undone = !far.empty(); undone;) {
+      undone = false;
+      const sweep::Rings rings = sweep::rings_of(p);
+      for (const auto& [e, f] : sweep::meeting_edges(rings, kEveryPair)) {
+        const auto [a, b] = edge_of(rings, e);
+        const auto [c, d] = edge_of(rings, f);
+        if (!exact::segments_cross(a, b, c, d)) continue;
+        for (const EdgeRef& x : {e, f}) {
+          IRing& r = ring_of(p, x.boundary);
+          const IRing& was = ring_of(before, x.boundary);
+          for (const std::size_t j : {static_cast<std::size_t>(x.index), (static_cast<std::size_t>(x.index) + 1) % r.size()}) {
+            if (r[j] == was[j] || !far.count({x.boundary, static_cast<int>(j)})) continue;
+            r[j] = was[j];
+            undone = true;
+            if (!stuck) stuck.emplace("cannot separate boundaries that touch", x.boundary, static_cast<int>(j));
+          }
+        }
+      }
+    }
+    if (stuck && std::none_of(nudges.begin(), nudges.end(), [&](const auto& n) {
+          const auto [k, i] = n.first;
+          return ring_of(p, k)[static_cast<std::size_t>(i)] != ring_of(before, k)[static_cast<std::size_t>(i)];
+        }))
+      throw *stuck;
   }
   if (!contact_pairs(sweep::rings_of(p)).empty()) throw GeometryError("cannot separate boundaries that touch");
 }
@@ -423,12 +480,6 @@ void meeting_points(const IPoint& a, const IPoint& b, const IPoint& c, const IPo
   }
 }
 
-std::pair<IPoint, IPoint> edge_of(const sweep::Rings& rings, const EdgeRef& e) {
-  const IRing& r = *rings[static_cast<std::size_t>(e.boundary)];
-  const auto i = static_cast<std::size_t>(e.index);
-  return {r[i], r[i + 1 == r.size() ? 0 : i + 1]};
-}
-
 // The union of the rings (outer rings counter-clockwise, holes clockwise)
 // with a square of half-side `half` grid steps around each point.
 std::vector<Piece> unite_with_squares(const sweep::Rings& rings, const std::vector<IPoint>& at, i64 half) {
@@ -446,27 +497,54 @@ std::vector<Piece> unite_with_squares(const sweep::Rings& rings, const std::vect
   return pieces;
 }
 
-// Where nudging cannot open every contact (three or more rings meeting near one
-// point, or contacts closer than a grid step to each other), Clipper closes them
-// instead: P grows by a square of half-side `half` grid steps at each contact,
-// which fills the tips that touch and leaves a wall between the rings. Each
-// square adds at most (2 half)^2 square grid steps, i.e. about 1e-15 of P's area.
-// Every square overlaps P, so P stays one piece.
-IPolygon close_contacts(const IPolygon& p, i64 half) {
+// The points where rings of p meet, and the vertices within a step of an edge.
+std::vector<IPoint> contact_points(const IPolygon& p) {
   const sweep::Rings rings = sweep::rings_of(p);
   std::vector<IPoint> at;
-  for (const auto& [e, f] : sweep::meeting_edges(rings, kEveryPair)) {
+  const sweep::Contacts contacts = sweep::contacts(rings);
+  for (const auto& [e, f] : contacts.meeting) {
     const auto [a, b] = edge_of(rings, e);
     const auto [c, d] = edge_of(rings, f);
     meeting_points(a, b, c, d, at);
   }
-  for (const auto& [e, f] : sweep::close_pairs(rings, kEveryPair)) {
+  for (const auto& [e, f] : contacts.close) {
     const auto [a, b] = edge_of(rings, e);
     const auto [c, d] = edge_of(rings, f);
     for (const auto& [x, y0, y1] : {std::tuple{a, c, d}, std::tuple{b, c, d}, std::tuple{c, a, b}, std::tuple{d, a, b}})
       if (exact::within_a_step(y0, y1, x)) at.push_back(x);
   }
-  std::vector<Piece> pieces = unite_with_squares(rings, at, half);
+  std::sort(at.begin(), at.end(), exact::lex_less);
+  at.erase(std::unique(at.begin(), at.end()), at.end());
+  return at;
+}
+
+// Of the sorted points `at`, those within `reach` grid steps (in x and in y)
+// of one of `left`.
+std::vector<IPoint> near_any(const std::vector<IPoint>& at, const std::vector<IPoint>& left, i64 reach) {
+  std::vector<IPoint> out;
+  for (const IPoint& q : at) {
+    const bool near = std::any_of(
+        std::lower_bound(left.begin(), left.end(), IPoint{q.x - reach, std::numeric_limits<i64>::min()}, exact::lex_less),
+        std::upper_bound(left.begin(), left.end(), IPoint{q.x + reach, std::numeric_limits<i64>::max()}, exact::lex_less),
+        [&](const IPoint& l) { return std::abs(l.y - q.y) <= reach; });
+    if (near) out.push_back(q);
+  }
+  return out;
+}
+
+// Where nudging cannot open every contact (three or more rings meeting near one
+// point, or contacts closer than a grid step to each other), Clipper closes them
+// instead: P grows by a square of half-side `half` grid steps at each contact,
+// which fills the tips that touch and leaves a wall between the rings. Each
+// square adds at most (2 half)^2 square grid steps, i.e. about 1e-15 of P's area.
+// Every square overlaps P, so P stays one piece. Only the contacts near those
+// that nudging left (`left`, sorted) are closed: the others open again by
+// nudging, and a self-crossing ring of thousands of vertices, whose repair
+// has tens of thousands of contacts, keeps its size.
+IPolygon close_contacts(const IPolygon& p, i64 half, const std::vector<IPoint>& left) {
+  std::vector<IPoint> at = contact_points(p);
+  if (std::vector<IPoint> near = near_any(at, left, half + 4); !near.empty()) at = std::move(near);
+  std::vector<Piece> pieces = unite_with_squares(sweep::rings_of(p), at, half);
   if (pieces.size() != 1) throw GeometryError("cannot separate boundaries that touch");
   return IPolygon{std::move(pieces.front().outer), std::move(pieces.front().holes)};
 }
@@ -507,14 +585,17 @@ InputError unseparable(const Grid& g, const IPolygon& p, const GeometryError& e)
 IPolygon open_contacts(const Grid& g, IPolygon ip) {
   for (i64 half = 1;; half *= 4) {
     IPolygon opened = ip;
+    bool nested = true;
     try {
       separate_touching(opened);
+      nested = false;
       require_nested(opened);
       return opened;
     } catch (const GeometryError& e) {
       if (half > 256) throw unseparable(g, opened, e);
       try {
-        ip = close_contacts(ip, half);
+        // When nudging let a hole out of the outer ring, every contact is closed.
+        ip = close_contacts(ip, half, nested ? contact_points(opened) : std::vector<IPoint>{});
       } catch (const GeometryError& closing) {
         throw unseparable(g, ip, closing);
       }

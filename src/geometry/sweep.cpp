@@ -338,6 +338,45 @@ std::vector<std::pair<EdgeRef, EdgeRef>> close_pairs(const Rings& rings, std::si
   return out;
 }
 
+Contacts contacts(const Rings& rings) {
+  using Pair = std::pair<EdgeRef, EdgeRef>;
+  auto less = [](const Pair& x, const Pair& y) {
+    return ref_less(x.first, y.first) || (!ref_less(y.first, x.first) && ref_less(x.second, y.second));
+  };
+  auto unique = [&](std::vector<Pair>& v) {
+    std::sort(v.begin(), v.end(), less);
+    v.erase(std::unique(v.begin(), v.end(), [&](const Pair& x, const Pair& y) { return !less(x, y) && !less(y, x); }),
+            v.end());
+  };
+  Contacts out;
+  const std::vector<IRing> other = swapped(rings);
+  bool first = true;
+  for (const Rings& frame : {rings, pointers(other)}) {
+    Sweep sweep(frame);
+    const auto& segs = sweep.segs();
+    auto pair_of = [&](int u, int v) {
+      EdgeRef r1 = ref(segs[static_cast<std::size_t>(u)]), r2 = ref(segs[static_cast<std::size_t>(v)]);
+      if (ref_less(r2, r1)) std::swap(r1, r2);
+      return Pair{r1, r2};
+    };
+    sweep.run(
+        first,
+        [&](int u, int v) {
+          if (first) out.meeting.push_back(pair_of(u, v));
+          return true;
+        },
+        [](const IPoint&) { return true; }, [](int, int) {},
+        [&](int u, int v) {
+          out.close.push_back(pair_of(u, v));
+          return true;
+        });
+    first = false;
+  }
+  unique(out.meeting);
+  unique(out.close);
+  return out;
+}
+
 bool is_simple_and_nested(const IPolygon& p) {
   const Rings rings = rings_of(p);
   std::vector<bool> ccw(rings.size());

@@ -34,6 +34,13 @@ std::vector<std::pair<EdgeRef, EdgeRef>> meeting_edges(const Rings& rings, std::
 // contacts.
 std::vector<std::pair<EdgeRef, EdgeRef>> close_pairs(const Rings& rings, std::size_t max_report);
 
+// Both at once, in two sweeps instead of three: meeting_edges and
+// close_pairs with every pair reported.
+struct Contacts {
+  std::vector<std::pair<EdgeRef, EdgeRef>> meeting, close;
+};
+Contacts contacts(const Rings& rings);
+
 // Whether no two edges of p meet (as above), close_pairs finds no vertex
 // near an edge, no edge has zero length, every ring has nonzero area, and every hole lies inside the outer ring and outside
 // every other hole: the polygon is already what normalisation makes of it, up
