@@ -581,9 +581,12 @@ InputError unseparable(const Grid& g, const IPolygon& p, const GeometryError& e)
 }
 
 // Contacts within one piece: nudged open, or closed with squares where
-// nudging cannot (see close_contacts), or refused.
+// nudging cannot (see close_contacts), or refused. The squares start at four
+// grid steps: one-step squares around a vertex no step frees mostly left new
+// contacts (a random 2000-point ring needed a further pass of moves over all
+// its ~80,000 contacts), and four steps still change P by ~1e-14 of its area.
 IPolygon open_contacts(const Grid& g, IPolygon ip) {
-  for (i64 half = 1;; half *= 4) {
+  for (i64 half = 4;; half *= 4) {
     IPolygon opened = ip;
     bool nested = true;
     try {
