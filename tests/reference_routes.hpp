@@ -12,6 +12,7 @@
 #include <memory>
 #include <numeric>
 #include <optional>
+#include <tuple>
 #include <vector>
 
 #include "alphadecomp/cuts.hpp"
@@ -100,7 +101,7 @@ class Finder {
   Finder(const Shape& shape, const FeatureSet& features, VertexRef v, const Corner& wedge,
          const std::vector<Segment>& obstacles)
       : shape_(shape), index_(features), v_(v), corner_(wedge), grid_(to_grid(shape.grid, shape.polygon)),
-        edges_(edges_of(grid_)), obstacles_(obstacles) {
+        edges_(edges_of(grid_)), obstacles_(obstacles), centroid_(detail::grid_centroid(shape)) {
     // clear() runs for many candidate points of one apex; an edge farther
     // from the apex than the candidate cannot meet the cut, so the edges are
     // visited nearest first and the scan stops early.
@@ -140,9 +141,16 @@ class Finder {
       if (e.a == corner_.apex || e.b == corner_.apex) continue;
       if (auto n = nearest_in_cone(corner_.apex, w0, w1, e, i)) near.push_back(*n);
     }
-    std::sort(near.begin(), near.end(), [](const Near& x, const Near& y) {
-      return x.distance != y.distance ? x.distance < y.distance : x.edge < y.edge;
-    });
+    auto point_of = [&](const Near& n) {
+      const EdgeAt& e = edges_[n.edge];
+      return Point{static_cast<double>(e.a.x) + n.t_best * static_cast<double>(e.b.x - e.a.x),
+                   static_cast<double>(e.a.y) + n.t_best * static_cast<double>(e.b.y - e.a.y)};
+    };
+    detail::sort_descending_with_ties(
+        near.begin(), near.end(), [](const Near& n) { return -n.distance; },
+        [&](const Near& x, const Near& y) {
+          return std::pair(distance(point_of(x), centroid_), x.edge) < std::pair(distance(point_of(y), centroid_), y.edge);
+        });
     constexpr std::size_t kEdges = 64;
     for (std::size_t i = 0; i < std::min(near.size(), kEdges); ++i)
       if (auto c = on_edge(near[i])) return c;
@@ -193,13 +201,24 @@ class Finder {
     const i64 j_hi = std::min<i64>(g, static_cast<i64>(std::ceil(n.t_hi * gd)));
     const i64 j0 = std::clamp<i64>(std::llround(n.t_best * gd), j_lo, j_hi);
     constexpr i64 kTries = 12;
-    for (i64 step = 0; step <= kTries; ++step) {
-      for (const i64 j : {j0 - step, j0 + step}) {
-        if (j < j_lo || j > j_hi || (step == 0 && j != j0)) continue;
-        const IPoint q{e.a.x + j * ((e.b.x - e.a.x) / g), e.a.y + j * ((e.b.y - e.a.y) / g)};
-        if (auto c = accept(e, q, j, g)) return c;
-      }
+    struct Try {
+      i64 distance2;
+      double radius;
+      i64 j;
+      IPoint q;
+    };
+    std::vector<Try> tries;
+    for (i64 j = std::max(j_lo, j0 - kTries); j <= std::min(j_hi, j0 + kTries); ++j) {
+      const IPoint q{e.a.x + j * ((e.b.x - e.a.x) / g), e.a.y + j * ((e.b.y - e.a.y) / g)};
+      const IVec d = q - corner_.apex;
+      const Point qd{static_cast<double>(q.x), static_cast<double>(q.y)};
+      tries.push_back({dot(d, d), distance(qd, centroid_), j, q});
     }
+    std::sort(tries.begin(), tries.end(), [](const Try& x, const Try& y) {
+      return std::tie(x.distance2, x.radius, x.j) < std::tie(y.distance2, y.radius, y.j);
+    });
+    for (const Try& t : tries)
+      if (auto c = accept(e, t.q, t.j, g)) return c;
     return std::nullopt;
   }
 
@@ -264,6 +283,7 @@ class Finder {
   std::vector<double> reach_;       // per edge: its distance from the apex
   std::vector<std::size_t> order_;  // the edges that can block a cut, by reach_, nearest first
   const std::vector<Segment>& obstacles_;
+  Point centroid_;  // P's area centroid in grid coordinates, for ties
 };
 
 }  // namespace

@@ -12,9 +12,11 @@ from ._core import (
     Bridges,
     Cut,
     Decomposition,
+    Error,
     Features,
     GeometryError,
     InputError,
+    LimitError,
     PocketMinimum,
     Shape,
     Source,
@@ -27,6 +29,7 @@ from ._core import (
     features,
     load,
     normalize,
+    normalize_all,
 )
 from ._geo import Components, Part
 
@@ -36,9 +39,11 @@ __all__ = [
     "Components",
     "Cut",
     "Decomposition",
+    "Error",
     "Features",
     "GeometryError",
     "InputError",
+    "LimitError",
     "Part",
     "PocketMinimum",
     "Shape",
@@ -52,4 +57,5 @@ __all__ = [
     "features",
     "load",
     "normalize",
+    "normalize_all",
 ]

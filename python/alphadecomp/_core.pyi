@@ -21,15 +21,23 @@ Pair = Union[Number, Tuple[Number, Number]]
 
 __version__: str
 
-class InputError(ValueError):
+class Error(ValueError): ...
+
+class InputError(Error):
     file: str
     line: int
     vertex: int
     message: str
 
-class GeometryError(ValueError):
+class GeometryError(Error):
     boundary: int
     vertex: int
+
+class LimitError(Error):
+    file: str
+    limit: str
+    bound: int
+    message: str
 
 class Shape:
     @property
@@ -174,6 +182,7 @@ class Bridges:
     def __getitem__(self, i: int) -> Bridge: ...
 
 def normalize(outer: ShapeLike, holes: Sequence[RingLike] = ...) -> Shape: ...
+def normalize_all(outer: ShapeLike, holes: Sequence[RingLike] = ...) -> List[Shape]: ...
 def decompose(
     outer: ShapeLike,
     holes: Sequence[RingLike] = ...,
@@ -210,7 +219,7 @@ def decompose_many(
     background: Optional[Union[bool, float]] = None,
     origin: Optional[Tuple[float, float]] = None,
     pixel_size: Optional[Pair] = None,
-) -> List[Union[Decomposition, InputError, GeometryError]]: ...
+) -> List[Union[Decomposition, InputError, GeometryError, LimitError]]: ...
 def features(
     outer: ShapeLike,
     holes: Sequence[RingLike] = ...,

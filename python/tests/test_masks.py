@@ -116,7 +116,7 @@ def test_bad_masks_raise_input_error(bad, message):
     ({"pixel_size": 0}, "pixel_size: must be finite > 0"),
     ({"pixel_size": (1, -1)}, "pixel_size: must be finite > 0"),
     ({"origin": 3}, r"origin: expected an \(x, y\) pair"),
-    ({"origin": (0, math.inf)}, "origin: must be finite"),
+    ({"origin": (0, math.inf)}, "origin: must be a finite number"),
     ({"background": "white"}, "background: expected a number"),
 ])
 def test_bad_placement_raises_input_error(kwargs, message):

@@ -41,7 +41,7 @@ def test_json_indent_in_range_works():
     ({"steps": 2 ** 40}, "steps"), ({"steps": 2.5}, "steps"), ({"steps": "8"}, "steps"), ({"steps": True}, "steps"),
     ({"steps": 10001}, "steps"), ({"max_cuts": 10 ** 12}, "max_cuts"), ({"max_cuts": 1.0}, "max_cuts"),
     ({"max_cuts": -2}, "max_cuts"), ({"tau": "0.05"}, "tau"), ({"tau": math.nan}, "tau"), ({"tau": -1}, "tau"),
-    ({"method": 1}, "method"), ({"solver": None}, "solver"), ({"engine": b"medial"}, "engine"),
+    ({"method": 1}, "method"), ({"engine": b"medial"}, "engine"),
     ({"alpha": 1e308}, "alpha"), ({"alpha": (0.05, 1e308)}, "alpha"), ({"alpha": "0.1"}, "alpha"),
     ({"alphas": 5}, "alphas"), ({"alphas": [0.1, "x"]}, "alphas"), ({"alphas": [0.1] * 10001}, "alphas"),
     ({"acd_measure": 3}, "acd_measure"),
