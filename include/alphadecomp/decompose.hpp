@@ -19,10 +19,29 @@ struct Cut {
 
 enum class Solver { DynamicProgram, Exact };
 
+// Which cuts are made. Paper: every pocket minimum deeper than tau is resolved
+// and the knapsack of Section 5.3 picks the cut sets. PartCuts: each cut is
+// judged on its own strength in the part it would split (part_cuts.hpp);
+// tau, solver and max_cuts are then not used.
+enum class CutRule { Paper, PartCuts };
+
+// The parameters of CutRule::PartCuts (part_cuts.hpp).
+struct PartCutOptions {
+  // A cut is made while its strength is at least this: the concavities of its
+  // ends that are still reflex in the part it lies in, summed, over its length
+  // (Eq. 3, concavities and length in units of D, so the ratio has no unit).
+  double min_strength = 0.3;
+  // Minima shallower than this fraction of D count as no concavity (the noise
+  // floor: the features stage reports hundreds of pixel-step minima).
+  double min_concavity = 0.005;
+};
+
 struct DecomposeOptions {
   double tau = 0.05;            // fraction of D
   Solver solver = Solver::DynamicProgram;
   int max_cuts = -1;            // knapsack capacity n; -1 = automatic
+  CutRule rule = CutRule::Paper;
+  PartCutOptions parts;         // CutRule::PartCuts only
 };
 
 struct CutStats {

@@ -122,7 +122,9 @@ AcdMeasure acd_measure_from_name(const std::string& name) {
 namespace alphadecomp {
 
 std::string check_acd(const Shape& shape, const Decomposition& d, const AcdOptions& options) {
-  std::string problem = check(shape, FeatureSet{}, d, DecomposeOptions{options.tau});
+  DecomposeOptions tolerance;
+  tolerance.tau = options.tau;
+  std::string problem = check(shape, FeatureSet{}, d, tolerance);
   if (!problem.empty()) return problem;
   const double limit = options.tau * shape.diameter * (1 + 1e-9);
   for (std::size_t i = 0; i < d.components.size(); ++i) {

@@ -66,6 +66,21 @@ void add_cut_options(CLI::App& cmd, DecomposeOptions& options) {
   cmd.add_option("--max-cuts", options.max_cuts, "Knapsack capacity n; -1 = the smallest n that resolves every minimum")
       ->check(CLI::Range(-1, 1000000))
       ->capture_default_str();
+  cmd.add_option_function<std::string>(
+         "--cut-rule",
+         [&options](const std::string& name) { options.rule = name == "parts" ? CutRule::PartCuts : CutRule::Paper; },
+         "paper: resolve every minimum deeper than tau (Section 5); parts: make each cut whose strength is at least "
+         "--min-strength (docs/algorithm.md, Part cuts)")
+      ->check(CLI::IsMember({"paper", "parts"}))
+      ->default_str("paper");
+  cmd.add_option("--min-strength", options.parts.min_strength,
+                 "parts rule: the least strength of a cut (concavities of its reflex ends over its length)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd.add_option("--min-concavity", options.parts.min_concavity,
+                 "parts rule: minima shallower than this fraction of D count as no concavity")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
 }
 
 void add_alpha(CLI::App& cmd, AlphaArgs& args) {

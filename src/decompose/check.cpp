@@ -15,6 +15,7 @@
 #include <unordered_set>
 
 #include "alphadecomp/decompose.hpp"
+#include "alphadecomp/part_cuts.hpp"
 #include "decompose/split_exact.hpp"
 
 namespace alphadecomp {
@@ -593,6 +594,7 @@ std::string check(const Shape& shape, const FeatureSet& features, const Decompos
     return where.empty() ? e : where;
   }
   if (std::string e = check_counts(c, d); !e.empty()) return e;
+  if (options.rule == CutRule::PartCuts) return check_part_cuts(shape, features, d.cuts, options.parts);
   return check_minima(c, features, d, options, grids);
 }
 

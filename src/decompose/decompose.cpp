@@ -7,6 +7,7 @@
 #include "alphadecomp/cuts.hpp"
 #include "alphadecomp/decompose.hpp"
 #include "alphadecomp/errors.hpp"
+#include "alphadecomp/part_cuts.hpp"
 #include "decompose/split_exact.hpp"
 #include "decompose/steiner.hpp"
 
@@ -181,6 +182,14 @@ Decomposition decompose(const Shape& shape, const FeatureSet& features, const De
   if (!std::isfinite(options.tau) || options.tau < 0) throw InputError("tau must be a finite number >= 0");
   if (options.max_cuts < -1) throw InputError("max_cuts must be -1 (automatic) or >= 0");
   Decomposition d;
+  if (options.rule == CutRule::PartCuts) {
+    PartCutStats part_stats;
+    d.cuts = part_cuts(shape, features, options.parts, &part_stats);
+    d.components = split(shape.polygon, d.cuts);
+    d.stats.candidates = part_stats.candidates;
+    for (const Cut& c : d.cuts) d.stats.objective += c.score;
+    return d;
+  }
   const CandidateCuts candidates = candidate_cuts(shape, features);
   const Rejection rejection = early_rejection(shape, features, candidates.cuts, options.tau);
   const CutProblem problem = cut_problem(shape, features, rejection.kept, options.tau);

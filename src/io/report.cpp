@@ -161,6 +161,11 @@ std::string decomposition_json(const std::string& input, const Shape& shape, con
   params["tau"] = decompose_options.tau;
   params["solver"] = decompose_options.solver == Solver::Exact ? "exact" : "dp";
   params["max_cuts"] = decompose_options.max_cuts;
+  if (decompose_options.rule == CutRule::PartCuts) {
+    params["cut_rule"] = "parts";
+    params["min_strength"] = decompose_options.parts.min_strength;
+    params["min_concavity"] = decompose_options.parts.min_concavity;
+  }
   return dump(decomposition_object(input, shape, features, params, decompose_options.tau, d, timing, options), options);
 }
 

@@ -1,0 +1,225 @@
+// Part cuts (docs/algorithm.md, "Part cuts"): Eq. 3's score, with each end's
+// concavity counted only while that end is still reflex in the part the cut
+// splits, and a greedy that makes the strongest cut first.
+#include "alphadecomp/part_cuts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <queue>
+#include <string>
+
+#include "alphadecomp/cuts.hpp"
+#include "alphadecomp/errors.hpp"
+#include "cuts/internal.hpp"
+
+namespace alphadecomp {
+namespace {
+
+using detail::operator-;
+
+void check_options(const PartCutOptions& o) {
+  if (!std::isfinite(o.min_strength) || o.min_strength <= 0)
+    throw InputError("part cuts: min_strength must be a finite number > 0");
+  if (!std::isfinite(o.min_concavity) || o.min_concavity < 0)
+    throw InputError("part cuts: min_concavity must be a finite number >= 0");
+}
+
+// Concavity of each vertex that may carry one: the reflex pocket minima of at
+// least min_concavity. A convex or flat minimum leaves no angle above pi to
+// split, so it could never count.
+class Concavities {
+ public:
+  Concavities(const Shape& shape, const FeatureSet& features, const PartCutOptions& o) : shape_(shape) {
+    const Polygon& p = shape.polygon;
+    value_.resize(p.boundary_count());
+    for (std::size_t k = 0; k < p.boundary_count(); ++k) value_[k].assign(p.boundary(k).size(), 0.0);
+    // FeatureSet is sorted by concavity, so the first feature at a vertex is its deepest.
+    for (const Feature& f : features.features) {
+      const VertexRef v = f.vertex;
+      if (v.boundary < 0 || static_cast<std::size_t>(v.boundary) >= p.boundary_count() || v.index < 0 ||
+          static_cast<std::size_t>(v.index) >= p.boundary(static_cast<std::size_t>(v.boundary)).size())
+        throw InputError("pocket minimum outside P", {}, 0, v.index);
+      double& c = value_[static_cast<std::size_t>(v.boundary)][static_cast<std::size_t>(v.index)];
+      if (c > 0 || !(f.concavity >= o.min_concavity) || !(f.concavity > 0)) continue;
+      if (!detail::corner(shape, v).reflex()) continue;
+      c = f.concavity;
+      minima_.push_back(v);
+    }
+    std::sort(minima_.begin(), minima_.end());
+  }
+  [[nodiscard]] double at(VertexRef v) const {
+    return value_[static_cast<std::size_t>(v.boundary)][static_cast<std::size_t>(v.index)];
+  }
+  [[nodiscard]] const std::vector<VertexRef>& minima() const { return minima_; }
+  [[nodiscard]] double length(VertexRef s, VertexRef t) const {
+    return distance(point(s), point(t)) / shape_.diameter;
+  }
+  [[nodiscard]] Point point(VertexRef v) const {
+    return shape_.polygon.boundary(static_cast<std::size_t>(v.boundary))[static_cast<std::size_t>(v.index)];
+  }
+
+ private:
+  const Shape& shape_;
+  std::vector<std::vector<double>> value_;
+  std::vector<VertexRef> minima_;
+};
+
+// c(v) for the diagonal from v towards w: v's concavity when the diagonal runs
+// strictly through the angle above pi that P's edges and the made cuts at v
+// leave (there is at most one such angle), else 0.
+double end_concavity(const Shape& shape, const Concavities& conc, VertexRef v, VertexRef w,
+                     const std::vector<Cut>& made_at_v) {
+  const double c = conc.at(v);
+  if (c == 0) return 0;
+  if (made_at_v.empty()) return c;  // v is a reflex vertex of P and every diagonal enters its angle
+  const auto wedge = detail::reflex_wedge(shape, v, made_at_v);
+  if (!wedge) return 0;
+  return wedge->inside(detail::grid_vertex(shape, w) - wedge->apex) ? c : 0;
+}
+
+class MadeCuts {
+ public:
+  explicit MadeCuts(const Shape& shape) : shape_(shape) {}
+  void add(const Cut& c) {
+    all_.push_back(c);
+    at_[c.from].push_back(c);
+    at_[c.to].push_back(c);
+  }
+  [[nodiscard]] const std::vector<Cut>& at(VertexRef v) const {
+    static const std::vector<Cut> none;
+    const auto it = at_.find(v);
+    return it == at_.end() ? none : it->second;
+  }
+  [[nodiscard]] bool crossed_by(const Cut& c) const {
+    return std::any_of(all_.begin(), all_.end(), [&](const Cut& m) { return diagonals_cross(shape_, c, m); });
+  }
+  [[nodiscard]] const std::vector<Cut>& all() const { return all_; }
+
+ private:
+  const Shape& shape_;
+  std::vector<Cut> all_;
+  std::map<VertexRef, std::vector<Cut>> at_;
+};
+
+double strength(const Shape& shape, const Concavities& conc, const Cut& c, const MadeCuts& made) {
+  const double cs = end_concavity(shape, conc, c.from, c.to, made.at(c.from));
+  const double ct = end_concavity(shape, conc, c.to, c.from, made.at(c.to));
+  return (cs + ct) / conc.length(c.from, c.to);
+}
+
+Cut diagonal(const Concavities& conc, VertexRef s, VertexRef t) {
+  if (t < s) std::swap(s, t);
+  Cut c;
+  c.from = s;
+  c.to = t;
+  c.a = conc.point(s);
+  c.b = conc.point(t);
+  return c;
+}
+
+// Every proper diagonal from a minimum whose strength with no cuts made (an
+// upper bound for any later strength) reaches min_strength, in canonical
+// order, scored with that bound. A pair of minima is listed once.
+std::vector<Cut> candidates(const Shape& shape, const Concavities& conc, const PartCutOptions& o) {
+  const Polygon& p = shape.polygon;
+  detail::ProperDiagonals proper(shape);
+  std::vector<Cut> out;
+  for (VertexRef v : conc.minima()) {
+    for (std::size_t k = 0; k < p.boundary_count(); ++k) {
+      for (std::size_t i = 0; i < p.boundary(k).size(); ++i) {
+        const VertexRef w{static_cast<int>(k), static_cast<int>(i)};
+        if (w == v || (conc.at(w) > 0 && w < v)) continue;
+        const double bound = (conc.at(v) + conc.at(w)) / conc.length(v, w);
+        if (!(bound >= o.min_strength)) continue;
+        if (!proper(std::min(v, w), std::max(v, w))) continue;
+        Cut c = diagonal(conc, v, w);
+        c.score = bound;
+        out.push_back(c);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const Cut& a, const Cut& b) { return std::pair(a.from, a.to) < std::pair(b.from, b.to); });
+  return out;
+}
+
+}  // namespace
+
+double part_cut_strength(const Shape& shape, const FeatureSet& features, VertexRef s, VertexRef t,
+                         const std::vector<Cut>& made, const PartCutOptions& options) {
+  check_options(options);
+  const Concavities conc(shape, features, options);
+  MadeCuts m(shape);
+  for (const Cut& c : made) m.add(c);
+  return strength(shape, conc, diagonal(conc, s, t), m);
+}
+
+std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const PartCutOptions& options,
+                           PartCutStats* stats) {
+  check_options(options);
+  if (!(shape.diameter > 0)) throw InputError("shape has no diameter; normalise it first");
+  const Concavities conc(shape, features, options);
+  const std::vector<Cut> cand = candidates(shape, conc, options);
+  // A candidate's strength only falls as cuts are made (a made cut at v can
+  // only narrow the angle above pi at v, or close it), so a lazy queue
+  // suffices: the top is re-scored, and made only when its score still holds.
+  struct Entry {
+    double strength;
+    int index;
+    bool operator<(const Entry& o) const {
+      if (strength != o.strength) return strength < o.strength;
+      return index > o.index;  // the earlier candidate first
+    }
+  };
+  std::priority_queue<Entry> queue;
+  for (std::size_t i = 0; i < cand.size(); ++i) queue.push({cand[i].score, static_cast<int>(i)});
+  MadeCuts made(shape);
+  while (!queue.empty()) {
+    const Entry e = queue.top();
+    queue.pop();
+    Cut c = cand[static_cast<std::size_t>(e.index)];
+    const double now = strength(shape, conc, c, made);
+    if (!(now >= options.min_strength)) continue;
+    if (now < e.strength) {
+      queue.push({now, e.index});
+      continue;
+    }
+    if (made.crossed_by(c)) continue;
+    c.score = now;
+    made.add(c);
+  }
+  std::vector<Cut> out = made.all();
+  std::sort(out.begin(), out.end(), [](const Cut& a, const Cut& b) { return std::pair(a.from, a.to) < std::pair(b.from, b.to); });
+  if (stats) {
+    stats->candidates = static_cast<int>(cand.size());
+    stats->made = static_cast<int>(out.size());
+  }
+  return out;
+}
+
+std::string check_part_cuts(const Shape& shape, const FeatureSet& features, const std::vector<Cut>& cuts,
+                            const PartCutOptions& options) {
+  check_options(options);
+  const Concavities conc(shape, features, options);
+  MadeCuts made(shape);
+  for (const Cut& c : cuts) {
+    if (conc.at(c.from) == 0 && conc.at(c.to) == 0)
+      return "part cut " + std::to_string(made.all().size()) + " joins two vertices that are no pocket minima";
+    made.add(c);
+  }
+  auto same = [](const Cut& a, const Cut& b) { return a.from == b.from && a.to == b.to; };
+  for (const Cut& c : candidates(shape, conc, options)) {
+    if (std::any_of(cuts.begin(), cuts.end(), [&](const Cut& m) { return same(m, c); })) continue;
+    if (made.crossed_by(c)) continue;
+    const double s = strength(shape, conc, c, made);
+    if (s >= options.min_strength) {
+      return "part cut left out: the diagonal from vertex " + std::to_string(c.from.boundary) + ":" +
+             std::to_string(c.from.index) + " to " + std::to_string(c.to.boundary) + ":" +
+             std::to_string(c.to.index) + " crosses no cut and has strength " + std::to_string(s) +
+             " >= min_strength " + std::to_string(options.min_strength);
+    }
+  }
+  return "";
+}
+
+}  // namespace alphadecomp
