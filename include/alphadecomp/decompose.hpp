@@ -34,6 +34,12 @@ struct PartCutOptions {
   // Minima shallower than this fraction of D count as no concavity (the noise
   // floor: the features stage reports hundreds of pixel-step minima).
   double min_concavity = 0.005;
+  // Diagonals shorter than this fraction of D are not cut.
+  double min_length = 0;
+  // An end's concavity counts only when the cut resolves it (leaves no angle
+  // above pi there), so a minimum takes one cut; otherwise it counts while the
+  // cut runs through the angle above pi that is left.
+  bool resolve_ends = false;
 };
 
 struct DecomposeOptions {

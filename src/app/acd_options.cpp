@@ -60,6 +60,11 @@ Options resolve_options(const CLI::App& cmd, const MethodArgs& args) {
   if (given(cmd, "--tau")) o.decompose.tau = o.acd.tau = args.cuts.tau;
   if (given(cmd, "--solver")) o.decompose.solver = args.cuts.solver;
   if (given(cmd, "--max-cuts")) o.decompose.max_cuts = args.cuts.max_cuts;
+  if (given(cmd, "--cut-rule")) o.decompose.rule = args.cuts.rule;
+  if (given(cmd, "--min-strength")) o.decompose.parts.min_strength = args.cuts.parts.min_strength;
+  if (given(cmd, "--min-concavity")) o.decompose.parts.min_concavity = args.cuts.parts.min_concavity;
+  if (given(cmd, "--min-length")) o.decompose.parts.min_length = args.cuts.parts.min_length;
+  if (given(cmd, "--resolve-ends")) o.decompose.parts.resolve_ends = args.cuts.parts.resolve_ends;
   if (given(cmd, "--method")) o.method = method_from(args.method);
   if (given(cmd, "--acd-measure")) o.acd.measure = acd_measure_from_name(args.acd_measure);
   if (given(cmd, "--acd-weights")) {

@@ -81,6 +81,12 @@ void add_cut_options(CLI::App& cmd, DecomposeOptions& options) {
                  "parts rule: minima shallower than this fraction of D count as no concavity")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd.add_option("--min-length", options.parts.min_length, "parts rule: no cut shorter than this fraction of D")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd.add_option("--resolve-ends", options.parts.resolve_ends,
+                 "parts rule: true = an end's concavity counts only when the cut resolves it (one cut per minimum)")
+      ->capture_default_str();
 }
 
 void add_alpha(CLI::App& cmd, AlphaArgs& args) {

@@ -259,9 +259,12 @@ void alpha_decomposition_params(JsonOut& w, const FeatureSet& features, const Fe
   if (decompose_options.rule == CutRule::PartCuts)
     w.key("min_concavity")
         .value(decompose_options.parts.min_concavity)
+        .key("min_length")
+        .value(decompose_options.parts.min_length)
         .key("min_strength")
         .value(decompose_options.parts.min_strength);
   if (preset != Preset::Paper) w.key("preset").string(to_string(preset));
+  if (decompose_options.rule == CutRule::PartCuts) w.key("resolve_ends").value(decompose_options.parts.resolve_ends);
   w.key("solver")
       .plain(decompose_options.solver == Solver::Exact ? "exact" : "dp")
       .key("tau")

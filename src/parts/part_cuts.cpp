@@ -23,6 +23,8 @@ void check_options(const PartCutOptions& o) {
     throw InputError("part cuts: min_strength must be a finite number > 0");
   if (!std::isfinite(o.min_concavity) || o.min_concavity < 0)
     throw InputError("part cuts: min_concavity must be a finite number >= 0");
+  if (!std::isfinite(o.min_length) || o.min_length < 0)
+    throw InputError("part cuts: min_length must be a finite number >= 0");
 }
 
 // Concavity of each vertex that may carry one: the reflex pocket minima of at
@@ -30,7 +32,8 @@ void check_options(const PartCutOptions& o) {
 // split, so it could never count.
 class Concavities {
  public:
-  Concavities(const Shape& shape, const FeatureSet& features, const PartCutOptions& o) : shape_(shape) {
+  Concavities(const Shape& shape, const FeatureSet& features, const PartCutOptions& o)
+      : shape_(shape), resolve_ends_(o.resolve_ends) {
     const Polygon& p = shape.polygon;
     value_.resize(p.boundary_count());
     for (std::size_t k = 0; k < p.boundary_count(); ++k) value_[k].assign(p.boundary(k).size(), 0.0);
@@ -59,23 +62,32 @@ class Concavities {
     return shape_.polygon.boundary(static_cast<std::size_t>(v.boundary))[static_cast<std::size_t>(v.index)];
   }
 
+ [[nodiscard]] bool resolve_ends() const { return resolve_ends_; }
+
  private:
   const Shape& shape_;
+  bool resolve_ends_;
   std::vector<std::vector<double>> value_;
   std::vector<VertexRef> minima_;
 };
 
 // c(v) for the diagonal from v towards w: v's concavity when the diagonal runs
 // strictly through the angle above pi that P's edges and the made cuts at v
-// leave (there is at most one such angle), else 0.
+// leave (there is at most one such angle), else 0. With resolve_ends, only
+// when it also splits that angle into two of at most pi (it resolves v), so
+// that a minimum takes one cut, not a fan of slivers along its own boundary.
 double end_concavity(const Shape& shape, const Concavities& conc, VertexRef v, VertexRef w,
-                     const std::vector<Cut>& made_at_v) {
+                     const std::vector<Cut>& made_at_v, bool resolve_ends) {
   const double c = conc.at(v);
   if (c == 0) return 0;
-  if (made_at_v.empty()) return c;  // v is a reflex vertex of P and every diagonal enters its angle
-  const auto wedge = detail::reflex_wedge(shape, v, made_at_v);
+  const auto wedge = made_at_v.empty() ? std::optional<detail::Corner>(detail::corner(shape, v))
+                                       : detail::reflex_wedge(shape, v, made_at_v);
   if (!wedge) return 0;
-  return wedge->inside(detail::grid_vertex(shape, w) - wedge->apex) ? c : 0;
+  const detail::IVec d = detail::grid_vertex(shape, w) - wedge->apex;
+  // With no cut made, v is a reflex vertex of P and every diagonal enters its angle.
+  if (!made_at_v.empty() && !wedge->inside(d)) return 0;
+  if (resolve_ends && !(detail::at_most_pi(wedge->out, d) && detail::at_most_pi(d, wedge->in))) return 0;
+  return c;
 }
 
 class MadeCuts {
@@ -103,8 +115,8 @@ class MadeCuts {
 };
 
 double strength(const Shape& shape, const Concavities& conc, const Cut& c, const MadeCuts& made) {
-  const double cs = end_concavity(shape, conc, c.from, c.to, made.at(c.from));
-  const double ct = end_concavity(shape, conc, c.to, c.from, made.at(c.to));
+  const double cs = end_concavity(shape, conc, c.from, c.to, made.at(c.from), conc.resolve_ends());
+  const double ct = end_concavity(shape, conc, c.to, c.from, made.at(c.to), conc.resolve_ends());
   return (cs + ct) / conc.length(c.from, c.to);
 }
 
@@ -130,7 +142,9 @@ std::vector<Cut> candidates(const Shape& shape, const Concavities& conc, const P
       for (std::size_t i = 0; i < p.boundary(k).size(); ++i) {
         const VertexRef w{static_cast<int>(k), static_cast<int>(i)};
         if (w == v || (conc.at(w) > 0 && w < v)) continue;
-        const double bound = (conc.at(v) + conc.at(w)) / conc.length(v, w);
+        const double length = conc.length(v, w);
+        if (length < o.min_length) continue;
+        const double bound = (conc.at(v) + conc.at(w)) / length;
         if (!(bound >= o.min_strength)) continue;
         if (!proper(std::min(v, w), std::max(v, w))) continue;
         Cut c = diagonal(conc, v, w);
