@@ -12,7 +12,12 @@ Options preset_options(Preset preset) {
     case Preset::Paper:
       break;
     case Preset::Natural:
-      // Until its own choices land, natural runs with the paper's values.
+      // The paper's features, with each cut made on its own strength in the
+      // part it splits (part_cuts.hpp). min_strength was chosen by class-level
+      // cross-validation on the human decompositions (docs/results.md).
+      o.decompose.rule = CutRule::PartCuts;
+      o.decompose.parts = PartCutOptions{};
+      o.decompose.parts.min_strength = 0.25;
       break;
   }
   return o;
