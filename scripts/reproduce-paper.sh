@@ -112,5 +112,9 @@ stats "$out/table1-convolution/summary.csv" >"$out/stats-convolution.txt"
         "$out/fig10/$m/summary.csv"
     done
   done
-} >docs/results.md
+} >"$out/results.md"
+# The agreement with people (scripts/eval-human.sh) is another protocol: its
+# section is kept as it is.
+sed -n '/^## Agreement with people/,$p' docs/results.md >"$out/human.md" 2>/dev/null || true
+if [ -s "$out/human.md" ]; then { cat "$out/results.md"; echo; cat "$out/human.md"; } >docs/results.md; else cp "$out/results.md" docs/results.md; fi
 echo "reproduce-paper: wrote docs/results.md"
