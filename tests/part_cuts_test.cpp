@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -42,6 +44,17 @@ FeatureSet minima(const Shape& s, const std::vector<std::pair<Point, double>>& l
   std::sort(f.features.begin(), f.features.end(),
             [](const Feature& a, const Feature& b) { return a.concavity > b.concavity; });
   return f;
+}
+
+// The diagonal between two vertices of s, as part_cuts() writes it.
+Cut make_cut(const Shape& s, const FeatureSet&, VertexRef from, VertexRef to) {
+  if (to < from) std::swap(from, to);
+  Cut c;
+  c.from = from;
+  c.to = to;
+  c.a = s.polygon.boundary(static_cast<std::size_t>(from.boundary))[static_cast<std::size_t>(from.index)];
+  c.b = s.polygon.boundary(static_cast<std::size_t>(to.boundary))[static_cast<std::size_t>(to.index)];
+  return c;
 }
 
 bool has_cut(const std::vector<Cut>& cuts, Point a, Point b) {
