@@ -159,6 +159,34 @@ TEST(PartCuts, MakesNoCutBelowTheLeastStrength) {
   EXPECT_TRUE(part_cuts(s, f, o).empty());
 }
 
+TEST(PartCuts, MakesNoCutThatLeavesAPartBelowTheLeastArea) {
+  // The limb is 12 of the shape's 72: one sixth.
+  const Shape s = shape_of(kBodyWithLimb);
+  const FeatureSet f = minima(s, {{{4, 6}, 0.3}, {{6, 6}, 0.3}});
+  PartCutOptions o;
+  // Strong enough for the limb cut alone.
+  o.min_strength = 0.9 * part_cut_strength(s, f, vertex_at(s, {4, 6}), vertex_at(s, {6, 6}), {});
+  o.min_part_area = 0.17;
+  EXPECT_TRUE(part_cuts(s, f, o).empty());
+  EXPECT_EQ(check_part_cuts(s, f, {}, o), "");
+  o.min_part_area = 0.16;
+  const std::vector<Cut> cuts = part_cuts(s, f, o);
+  ASSERT_EQ(cuts.size(), 1u);
+  EXPECT_TRUE(has_cut(cuts, {4, 6}, {6, 6}));
+  EXPECT_NE(check_part_cuts(s, f, {}, o).find("left out"), std::string::npos);
+  // On random stars every part keeps the least area, and check() agrees.
+  DecomposeOptions d;
+  d.rule = CutRule::PartCuts;
+  d.parts.min_part_area = 0.05;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const Shape star = normalize(testing::random_star(seed, 32, 40, 100));
+    const FeatureSet sf = features(star);
+    const Decomposition dec = decompose(star, sf, d);
+    EXPECT_EQ(check(star, sf, dec, d), "") << "seed " << seed;
+    for (const Polygon& c : dec.components) EXPECT_GE(area(c), 0.05 * area(star.polygon) * (1 - 1e-9)) << "seed " << seed;
+  }
+}
+
 TEST(PartCuts, NoMinimaNoCuts) {
   const Shape s = shape_of(kBodyWithLimb);
   EXPECT_TRUE(part_cuts(s, minima(s, {})).empty());
@@ -179,6 +207,11 @@ TEST(PartCuts, RejectsInvalidOptions) {
   o = {};
   o.min_length = -0.1;
   EXPECT_THROW(part_cuts(s, f, o), InputError);
+  for (double bad : {-0.1, 0.6, std::nan("")}) {
+    o = {};
+    o.min_part_area = bad;
+    EXPECT_THROW(part_cuts(s, f, o), InputError);
+  }
 }
 
 TEST(CheckPartCuts, FindsACutThatWasLeftOutAndACutBetweenNonMinima) {
@@ -266,7 +299,8 @@ TEST(Presets, PaperIsTheDefaultOptionsAndNaturalUsesPartCuts) {
   EXPECT_EQ(paper.features.alpha_steps, defaults.features.alpha_steps);
   const Options natural = preset_options(Preset::Natural);
   EXPECT_EQ(natural.decompose.rule, CutRule::PartCuts);
-  EXPECT_EQ(natural.decompose.parts.min_strength, 0.25);
+  EXPECT_EQ(natural.decompose.parts.min_strength, 0.3);
+  EXPECT_EQ(natural.decompose.parts.min_part_area, 0.01);
   EXPECT_FALSE(natural.decompose.parts.resolve_ends);
   EXPECT_EQ(natural.preset, Preset::Natural);
   EXPECT_EQ(natural.method, Method::Alpha);

@@ -36,6 +36,11 @@ struct PartCutOptions {
   double min_concavity = 0.005;
   // Diagonals shorter than this fraction of D are not cut.
   double min_length = 0;
+  // A cut is made only when both parts it leaves keep at least this fraction
+  // of P's area (Hoffman and Singh's relative area: a sliver is no part).
+  // A part's area is measured within its outer boundary; a cut that splits
+  // nothing off (it joins a hole to the rest) is never stopped.
+  double min_part_area = 0;
   // An end's concavity counts only when the cut resolves it (leaves no angle
   // above pi there), so a minimum takes one cut; otherwise it counts while the
   // cut runs through the angle above pi that is left.

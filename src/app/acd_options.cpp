@@ -64,6 +64,7 @@ Options resolve_options(const CLI::App& cmd, const MethodArgs& args) {
   if (given(cmd, "--min-strength")) o.decompose.parts.min_strength = args.cuts.parts.min_strength;
   if (given(cmd, "--min-concavity")) o.decompose.parts.min_concavity = args.cuts.parts.min_concavity;
   if (given(cmd, "--min-length")) o.decompose.parts.min_length = args.cuts.parts.min_length;
+  if (given(cmd, "--min-part-area")) o.decompose.parts.min_part_area = args.cuts.parts.min_part_area;
   if (given(cmd, "--resolve-ends")) o.decompose.parts.resolve_ends = args.cuts.parts.resolve_ends;
   if (given(cmd, "--method")) o.method = method_from(args.method);
   if (given(cmd, "--acd-measure")) o.acd.measure = acd_measure_from_name(args.acd_measure);

@@ -84,6 +84,10 @@ void add_cut_options(CLI::App& cmd, DecomposeOptions& options) {
   cmd.add_option("--min-length", options.parts.min_length, "parts rule: no cut shorter than this fraction of D")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd.add_option("--min-part-area", options.parts.min_part_area,
+                 "parts rule: no cut that leaves a part of less than this fraction of the shape's area")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
   cmd.add_option("--resolve-ends", options.parts.resolve_ends,
                  "parts rule: true = an end's concavity counts only when the cut resolves it (one cut per minimum)")
       ->capture_default_str();

@@ -261,6 +261,8 @@ void alpha_decomposition_params(JsonOut& w, const FeatureSet& features, const Fe
         .value(decompose_options.parts.min_concavity)
         .key("min_length")
         .value(decompose_options.parts.min_length)
+        .key("min_part_area")
+        .value(decompose_options.parts.min_part_area)
         .key("min_strength")
         .value(decompose_options.parts.min_strength);
   if (preset != Preset::Paper) w.key("preset").string(to_string(preset));

@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <queue>
+#include <set>
 #include <string>
 
 #include "alphadecomp/cuts.hpp"
@@ -25,6 +27,8 @@ void check_options(const PartCutOptions& o) {
     throw InputError("part cuts: min_concavity must be a finite number >= 0");
   if (!std::isfinite(o.min_length) || o.min_length < 0)
     throw InputError("part cuts: min_length must be a finite number >= 0");
+  if (!std::isfinite(o.min_part_area) || o.min_part_area < 0 || o.min_part_area > 0.5)
+    throw InputError("part cuts: min_part_area must be a number in [0, 0.5]");
 }
 
 // Concavity of each vertex that may carry one: the reflex pocket minima of at
@@ -97,6 +101,24 @@ class MadeCuts {
     all_.push_back(c);
     at_[c.from].push_back(c);
     at_[c.to].push_back(c);
+    ends_[c.from.boundary].insert(c.from.index);
+    ends_[c.to.boundary].insert(c.to.index);
+  }
+  // The first vertex after v along its boundary (v itself after a full turn)
+  // that ends a made cut or one of `extra`.
+  [[nodiscard]] int next_end(VertexRef v, int size, std::initializer_list<VertexRef> extra) const {
+    auto ahead = [&](int i) { return (i - v.index - 1 + size) % size; };  // 0 for the vertex right after v
+    int best = v.index;
+    auto consider = [&](int i) {
+      if (ahead(i) < ahead(best)) best = i;
+    };
+    if (const auto it = ends_.find(v.boundary); it != ends_.end() && !it->second.empty()) {
+      const auto next = it->second.upper_bound(v.index);
+      consider(next != it->second.end() ? *next : *it->second.begin());
+    }
+    for (VertexRef e : extra)
+      if (e.boundary == v.boundary) consider(e.index);
+    return best;
   }
   [[nodiscard]] const std::vector<Cut>& at(VertexRef v) const {
     static const std::vector<Cut> none;
@@ -112,12 +134,106 @@ class MadeCuts {
   const Shape& shape_;
   std::vector<Cut> all_;
   std::map<VertexRef, std::vector<Cut>> at_;
+  std::map<int, std::set<int>> ends_;
 };
 
 double strength(const Shape& shape, const Concavities& conc, const Cut& c, const MadeCuts& made) {
   const double cs = end_concavity(shape, conc, c.from, c.to, made.at(c.from), conc.resolve_ends());
   const double ct = end_concavity(shape, conc, c.to, c.from, made.at(c.to), conc.resolve_ends());
   return (cs + ct) / conc.length(c.from, c.to);
+}
+
+// Twice the signed area swept by each boundary of P from its vertex 0 to
+// vertex i, so that the walk below crosses a run of P's edges in one step.
+class BoundarySums {
+ public:
+  explicit BoundarySums(const Polygon& p) : area_(alphadecomp::area(p)) {
+    sums_.resize(p.boundary_count());
+    for (std::size_t k = 0; k < p.boundary_count(); ++k) {
+      const Ring& r = p.boundary(k);
+      sums_[k].assign(r.size() + 1, 0.0);
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        const Point& a = r[i];
+        const Point& b = r[(i + 1) % r.size()];
+        sums_[k][i + 1] = sums_[k][i] + (a.x * b.y - b.x * a.y);
+      }
+    }
+  }
+  // From vertex i forward to vertex j of boundary k (a full turn when i == j).
+  [[nodiscard]] double chain(int k, int i, int j) const {
+    const std::vector<double>& s = sums_[static_cast<std::size_t>(k)];
+    return j > i ? s[static_cast<std::size_t>(j)] - s[static_cast<std::size_t>(i)]
+                 : s.back() - s[static_cast<std::size_t>(i)] + s[static_cast<std::size_t>(j)];
+  }
+  [[nodiscard]] double area() const { return area_; }
+
+ private:
+  double area_;
+  std::vector<std::vector<double>> sums_;
+};
+
+// The area, within its outer boundary, of the face to the left of the
+// directed diagonal from s to t once it is cut: the walk along P's edges and
+// the cuts keeps the interior on its left, so at each vertex it takes the
+// first edge clockwise from the one it came in by. Infinite when the face is
+// no part cut off: the walk comes back along the diagonal the other way (it
+// joins two boundaries) or runs clockwise (round a hole, outside it).
+double side_area(const Shape& shape, const BoundarySums& sums, const Cut& c, VertexRef s, VertexRef t,
+                 const MadeCuts& made) {
+  const Polygon& p = shape.polygon;
+  const std::size_t limit = 2 * made.all().size() + 4;
+  auto at = [&](VertexRef v) {
+    return p.boundary(static_cast<std::size_t>(v.boundary))[static_cast<std::size_t>(v.index)];
+  };
+  double twice = 0;
+  VertexRef u = s;
+  VertexRef v = t;
+  for (std::size_t step = 0; step < limit; ++step) {
+    const Point a = at(u);
+    const Point b = at(v);
+    twice += a.x * b.y - b.x * a.y;
+    // Along P's edges from v to the next vertex that ends a cut, then along a cut.
+    for (;;) {
+      const detail::Corner corner = detail::corner(shape, v);
+      const IPoint apex = detail::grid_vertex(shape, v);
+      const detail::IVec back = detail::grid_vertex(shape, u) - apex;
+      VertexRef next{-1, -1};
+      detail::IVec best = corner.out;
+      auto consider = [&](VertexRef w) {
+        const detail::IVec d = detail::grid_vertex(shape, w) - apex;
+        if (corner.before(d, back) && corner.before(best, d)) {
+          best = d;
+          next = w;
+        }
+      };
+      for (const Cut& m : made.at(v)) consider(m.from == v ? m.to : m.from);
+      if (v == c.from) consider(c.to);
+      if (v == c.to) consider(c.from);
+      if (next.boundary >= 0) {
+        u = v;
+        v = next;
+        break;
+      }
+      const int size = static_cast<int>(p.boundary(static_cast<std::size_t>(v.boundary)).size());
+      const int w = made.next_end(v, size, {c.from, c.to});
+      twice += sums.chain(v.boundary, v.index, w);
+      u = {v.boundary, (w + size - 1) % size};
+      v = {v.boundary, w};
+    }
+    if (u == t && v == s) return std::numeric_limits<double>::infinity();
+    if (u == s && v == t) return twice > 0 ? twice / 2 : std::numeric_limits<double>::infinity();
+  }
+  throw GeometryError("part cuts: the walk round a part does not close");
+}
+
+// Whether the diagonal c leaves two parts of at least min_part_area of P's
+// area with the cuts made. Parts only shrink as cuts are made, so a diagonal
+// that fails once fails for good.
+bool keeps_parts(const Shape& shape, const BoundarySums& sums, const Cut& c, const MadeCuts& made,
+                 double least_area) {
+  if (!(least_area > 0)) return true;
+  return side_area(shape, sums, c, c.from, c.to, made) >= least_area &&
+         side_area(shape, sums, c, c.to, c.from, made) >= least_area;
 }
 
 Cut diagonal(const Concavities& conc, VertexRef s, VertexRef t) {
@@ -174,6 +290,8 @@ std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const
   if (!(shape.diameter > 0)) throw InputError("shape has no diameter; normalise it first");
   const Concavities conc(shape, features, options);
   const std::vector<Cut> cand = candidates(shape, conc, options);
+  const BoundarySums sums(shape.polygon);
+  const double least_area = options.min_part_area * sums.area();
   // A candidate's strength only falls as cuts are made (a made cut at v can
   // only narrow the angle above pi at v, or close it), so a lazy queue
   // suffices: the top is re-scored, and made only when its score still holds.
@@ -199,6 +317,7 @@ std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const
       continue;
     }
     if (made.crossed_by(c)) continue;
+    if (!keeps_parts(shape, sums, c, made, least_area)) continue;
     c.score = now;
     made.add(c);
   }
@@ -222,15 +341,17 @@ std::string check_part_cuts(const Shape& shape, const FeatureSet& features, cons
     made.add(c);
   }
   auto same = [](const Cut& a, const Cut& b) { return a.from == b.from && a.to == b.to; };
+  const BoundarySums sums(shape.polygon);
+  const double least_area = options.min_part_area * sums.area();
   for (const Cut& c : candidates(shape, conc, options)) {
     if (std::any_of(cuts.begin(), cuts.end(), [&](const Cut& m) { return same(m, c); })) continue;
     if (made.crossed_by(c)) continue;
     const double s = strength(shape, conc, c, made);
-    if (s >= options.min_strength) {
+    if (s >= options.min_strength && keeps_parts(shape, sums, c, made, least_area)) {
       return "part cut left out: the diagonal from vertex " + std::to_string(c.from.boundary) + ":" +
              std::to_string(c.from.index) + " to " + std::to_string(c.to.boundary) + ":" +
              std::to_string(c.to.index) + " crosses no cut and has strength " + std::to_string(s) +
-             " >= min_strength " + std::to_string(options.min_strength);
+             " >= min_strength " + std::to_string(options.min_strength) + " and leaves no part below min_part_area";
     }
   }
   return "";
