@@ -7,16 +7,17 @@
 # The classes of the split, sorted by name (byte order), alternate between
 # two fixed halves: A (1st, 3rd, ...) and B (2nd, 4th, ...). For each half the
 # natural preset's part-cut options are chosen on that half alone from the
-# grid $GRID (the highest RI among the settings whose GCE is <= 0.07 and whose
-# parts_big is within 25% of people's; the highest RI if none is), then scored
-# on the other half. The held-out figure is the mean of the two held-out
+# grid $GRID (among the settings whose GCE is <= 0.07 and whose parts_big is
+# within 25% of people's, or all of them if none is, those within 0.01 of the
+# best RI; of these the one with the fewest parts per shape), then scored on
+# the other half. The held-out figure is the mean of the two held-out
 # halves. The paper preset, ACD2D (--method acd, tau 0.05 D), one part, people
 # (leave-one-out) and the majority vote are scored on the same halves.
 #
 # Environment: ALPHADECOMP_DATA (default ../shared/data), GT_EVAL (default
 # ../shared/tools/gt_eval.py), PYTHON (an interpreter with numpy; default
 # /usr/bin/python3), JOBS (default 2), GRID (settings separated by spaces, each
-# a comma-separated list of option=value, e.g. "min-strength=0.3,resolve-ends=true";
+# a comma-separated list of option=value, e.g. "min-strength=0.3,min-part-area=0.02";
 # the default is below).
 # Writes OUT_DIR/report.json (gt_eval's report), OUT_DIR/cv.json and prints
 # the table of docs/results.md. Skips (exit 0) when the split is absent.
@@ -37,8 +38,8 @@ gt_eval=${GT_EVAL:-../shared/tools/gt_eval.py}
 python=${PYTHON:-/usr/bin/python3}
 jobs=${JOBS:-2}
 default_grid=""
-for r in false true; do
-  for s in 0.2 0.25 0.3 0.4 0.5; do default_grid+="min-strength=$s,resolve-ends=$r "; done
+for s in 0.2 0.25 0.3; do
+  for a in 0 0.01 0.02 0.04; do default_grid+="min-strength=$s,min-part-area=$a "; done
 done
 grid=${GRID:-$default_grid}
 if [ ! -d "$split/Shapes" ]; then
@@ -81,7 +82,8 @@ per_shape = {label: m["per_shape"] for label, m in methods.items()}
 cls = {name: re.sub(r"-[0-9]+$", "", name) for name in per_shape["human"]}
 classes = sorted(set(cls.values()))
 half = {c: "AB"[i % 2] for i, c in enumerate(classes)}
-KEYS = ("ri", "gce", "parts_big")
+RI_TOLERANCE = 0.01
+KEYS = ("ri", "gce", "parts_big", "parts")
 
 def mean(label, h, key):
     v = [s[key] for name, s in per_shape[label].items() if half[cls[name]] == h]
@@ -93,8 +95,13 @@ def scores(label, h):
 def choose(h):
     people = mean("human", h, "parts_big")
     rows = [(s, scores(label[s], h)) for s in grid]
-    ok = [r for r in rows if r[1]["gce"] <= 0.07 and abs(r[1]["parts_big"] / people - 1) <= 0.25]
-    return max(ok or rows, key=lambda r: (r[1]["ri"], r[0]))[0]
+    ok = [r for r in rows if r[1]["gce"] <= 0.07 and abs(r[1]["parts_big"] / people - 1) <= 0.25] or rows
+    # Parsimony: of the settings within RI_TOLERANCE of the best RI, the one
+    # with the fewest parts per shape (slivers count), so that agreement that
+    # is no better does not buy slivers.
+    best = max(r[1]["ri"] for r in ok)
+    near = [r for r in ok if r[1]["ri"] >= best - RI_TOLERANCE]
+    return min(near, key=lambda r: (r[1]["parts"], -r[1]["ri"], r[0]))[0]
 
 def fmt(v):
     return "%.3f" % v
@@ -114,15 +121,15 @@ json.dump(cv, open(cv_path, "w"), indent=1, sort_keys=True)
 print("halves: A = %d classes, B = %d classes" % (len(cv["halves"]["A"]), len(cv["halves"]["B"])))
 print("chosen on A: %s (scored on B); chosen on B: %s (scored on A)" % (chosen["A"], chosen["B"]))
 print()
-print("| method | RI | GCE | parts_big |")
-print("|---|---|---|---|")
+print("| method | RI | GCE | parts_big | parts |")
+print("|---|---|---|---|---|")
 for name, r in rows:
-    print("| %s | %s | %s | %.2f |" % (name, fmt(r["ri"]), fmt(r["gce"]), r["parts_big"]))
+    print("| %s | %s | %s | %.2f | %.2f |" % (name, fmt(r["ri"]), fmt(r["gce"]), r["parts_big"], r["parts"]))
 print()
-print("| setting | RI A | GCE A | parts_big A | RI B | GCE B | parts_big B |")
-print("|---|---|---|---|---|---|---|")
+print("| setting | RI A | GCE A | parts_big A | parts A | RI B | GCE B | parts_big B | parts B |")
+print("|---|---|---|---|---|---|---|---|---|")
 for s in grid:
     a, b = cv["grid_scores"][s]["A"], cv["grid_scores"][s]["B"]
-    print("| %s | %s | %s | %.2f | %s | %s | %.2f |" % (s, fmt(a["ri"]), fmt(a["gce"]), a["parts_big"],
-                                                      fmt(b["ri"]), fmt(b["gce"]), b["parts_big"]))
+    print("| %s | %s | %s | %.2f | %.2f | %s | %s | %.2f | %.2f |" % (
+        s, fmt(a["ri"]), fmt(a["gce"]), a["parts_big"], a["parts"], fmt(b["ri"]), fmt(b["gce"]), b["parts_big"], b["parts"]))
 EOF

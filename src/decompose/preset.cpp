@@ -13,11 +13,14 @@ Options preset_options(Preset preset) {
       break;
     case Preset::Natural:
       // The paper's features, with each cut made on its own strength in the
-      // part it splits (part_cuts.hpp). min_strength was chosen by class-level
-      // cross-validation on the human decompositions (docs/results.md).
+      // part it splits, and none that leaves a part under 1% of the area
+      // (part_cuts.hpp). min_strength and min_part_area were chosen by
+      // class-level cross-validation on the human decompositions
+      // (docs/results.md).
       o.decompose.rule = CutRule::PartCuts;
       o.decompose.parts = PartCutOptions{};
-      o.decompose.parts.min_strength = 0.25;
+      o.decompose.parts.min_strength = 0.3;
+      o.decompose.parts.min_part_area = 0.01;
       break;
   }
   return o;
