@@ -35,13 +35,15 @@ untimed_csv() { cut -d, -f1-9,15- "$1"; }
 
 "$ref" batch "@$out/all.txt" -o "$out/ref" --jobs "$jobs" --no-timing --no-svg 2>/dev/null || true
 "$ours" batch "@$out/all.txt" -o "$out/paper" --jobs "$jobs" --no-timing --no-svg --preset paper 2>/dev/null || true
-"$ours" batch "@$out/all.txt" -o "$out/default" --jobs "$jobs" --no-timing --no-svg 2>/dev/null || true
+"$ours" batch "@$out/all.txt" -o "$out/natural" --jobs "$jobs" --no-timing --no-svg --preset natural 2>/dev/null || true
+"$ours" batch "@$out/all.txt" -o "$out/nopreset" --jobs "$jobs" --no-timing --no-svg 2>/dev/null || true
 total=$(wc -l <"$out/all.txt")
-for d in ref paper default; do
+for d in ref paper natural nopreset; do
   [ "$(wc -l <"$out/$d/results.jsonl")" -eq "$total" ] || { echo "check-paper-preset: $d/results.jsonl is short" >&2; exit 1; }
 done
 same "batch results.jsonl, --preset paper" "$out/ref/results.jsonl" "$out/paper/results.jsonl"
-same "batch results.jsonl, no preset" "$out/ref/results.jsonl" "$out/default/results.jsonl"
+# natural is the default: no preset gives --preset natural's output.
+same "batch results.jsonl, no preset is natural" "$out/natural/results.jsonl" "$out/nopreset/results.jsonl"
 same "batch summary.csv without times, --preset paper" <(untimed_csv "$out/ref/summary.csv") <(untimed_csv "$out/paper/summary.csv")
 "$ref" batch "@$out/all.txt" -o "$out/ref-acd" --jobs "$jobs" --no-timing --no-svg --method acd 2>/dev/null || true
 "$ours" batch "@$out/all.txt" -o "$out/paper-acd" --jobs "$jobs" --no-timing --no-svg --method acd --preset paper 2>/dev/null || true

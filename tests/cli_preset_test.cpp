@@ -31,14 +31,17 @@ std::string eval_fixture() { return (alphadecomp::testing::test_data() / "eval")
 
 }  // namespace
 
-TEST(CliPreset, PaperIsTheDefaultAndNamesNoPreset) {
+TEST(CliPreset, NaturalIsTheDefaultAndPaperNamesNoPreset) {
   TempDir t;
   const fs::path in = t.write("comb.wkt", kComb);
   const CliRun a = run_cli("decompose " + in.string() + " --no-timing");
-  const CliRun b = run_cli("decompose " + in.string() + " --no-timing --preset paper");
+  const CliRun b = run_cli("decompose " + in.string() + " --no-timing --preset natural");
   ASSERT_EQ(a.code, 0) << a.out;
   EXPECT_EQ(a.out, b.out);
-  EXPECT_FALSE(json::parse(a.out)["params"].contains("preset"));
+  EXPECT_EQ(json::parse(a.out)["params"]["preset"], "natural");
+  const CliRun paper = run_cli("decompose " + in.string() + " --no-timing --preset paper");
+  ASSERT_EQ(paper.code, 0) << paper.out;
+  EXPECT_FALSE(json::parse(paper.out)["params"].contains("preset"));
 }
 
 TEST(CliPreset, NaturalIsNamedInEveryReport) {
@@ -51,7 +54,7 @@ TEST(CliPreset, NaturalIsNamedInEveryReport) {
   const fs::path page = t.path() / "page.html";
   ASSERT_EQ(run_cli("explore " + in.string() + " --preset natural -o " + page.string()).code, 0);
   EXPECT_NE(slurp(page).find("\"preset\":\"natural\""), std::string::npos);
-  ASSERT_EQ(run_cli("explore " + in.string() + " -o " + page.string()).code, 0);
+  ASSERT_EQ(run_cli("explore " + in.string() + " --preset paper -o " + page.string()).code, 0);
   EXPECT_EQ(slurp(page).find("\"preset\""), std::string::npos);
 }
 

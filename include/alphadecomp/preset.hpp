@@ -13,8 +13,10 @@ struct Options;
 
 enum class Preset { Paper, Natural };
 
-// The preset the front ends use when none is named.
-inline constexpr Preset kDefaultPreset = Preset::Paper;
+// The preset the front ends use when none is named: natural, which meets the
+// agreement-with-people targets held out (docs/results.md); paper reproduces
+// the paper.
+inline constexpr Preset kDefaultPreset = Preset::Natural;
 
 // The options of a preset; preset_options(Preset::Paper) == Options{}, and
 // the result's `preset` names the preset.

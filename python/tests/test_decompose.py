@@ -195,11 +195,13 @@ def test_same_report_as_the_cli(name, cli, tmp_path):
     assert ad.decompose(*polygons[0]).json(input=str(path), timing=False) == cli_json
 
 
-def test_paper_preset_is_the_default_and_names_no_preset(comb):
+def test_natural_preset_is_the_default_and_paper_names_no_preset(comb):
     default = ad.decompose(*comb)
+    natural = ad.decompose(*comb, preset="natural")
+    assert default.preset == "natural"
+    assert natural.json(timing=False) == default.json(timing=False)
     paper = ad.decompose(*comb, preset="paper")
     assert paper.preset == "paper"
-    assert paper.json(timing=False) == default.json(timing=False)
     assert "preset" not in json.loads(paper.json())["params"]
 
 
