@@ -187,12 +187,13 @@ TEST(BatchCli, CompareRejectsTheSameMethodTwice) {
   EXPECT_NE(r.out.find("--compare"), std::string::npos) << r.out;
 }
 
-// batch takes decompose's --tau, --solver and --max-cuts, and passes them to every shape.
+// batch takes decompose's --tau, --solver and --max-cuts (options of the paper's cut rule), and
+// passes them to every shape.
 TEST(BatchCli, CutOptionsReachEveryShape) {
   TempDir t;
   const fs::path in = small_inputs(t.path()), out = t.path() / "out";
   const ShellRun r = run_cli("batch " + in.string() + " -o " + out.string() +
-                             " --jobs 1 --no-svg --solver exact --max-cuts 1 --tau 0.04");
+                             " --jobs 1 --no-svg --preset paper --solver exact --max-cuts 1 --tau 0.04");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto lines = lines_of(slurp(out / "results.jsonl"));
   ASSERT_EQ(lines.size(), 4u);

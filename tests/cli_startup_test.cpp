@@ -26,7 +26,8 @@ TEST(CliStartup, LoadsGlpkOnlyForTheExactSolver) {
   ASSERT_EQ(dp.code, 0) << dp.out;
   ASSERT_NE(dp.out.find("file=libc.so"), std::string::npos) << "LD_DEBUG=files printed nothing";
   EXPECT_EQ(dp.out.find("libglpk"), std::string::npos);
-  const auto exact = decompose_traced("--solver exact");
+  // The solver serves the paper's cut rule.
+  const auto exact = decompose_traced("--preset paper --solver exact");
   ASSERT_EQ(exact.code, 0) << exact.out;
   EXPECT_NE(exact.out.find("libglpk"), std::string::npos);
 }
