@@ -23,7 +23,8 @@ fail() { echo "explore_browser_test: FAIL: $*" >&2; exit 1; }
 shape=$out/comb.wkt
 echo "POLYGON((0 0,90 0,90 55,80 55,80 20,70 20,70 35,60 35,60 20,50 20,50 65,40 65,40 20,30 20,30 45,20 45,20 20,10 20,10 80,0 80,0 0))" > "$shape"
 page=$out/comb-explore.html
-"$cli" explore "$shape" -o "$page"
+# The tau slider moves the paper's cut rule (the natural preset does not use tau).
+"$cli" explore "$shape" --preset paper -o "$page"
 [ -s "$page" ] || fail "no page written"
 
 chrome() {
@@ -59,7 +60,7 @@ for t in 0.01 0.05 0.1 0.2 0.3 0.6; do
   dom=$(dump "tau=$t")
   shown=$(output component-count <<<"$dom")
   drawn=$(grep -o '<path class="component"' <<<"$dom" | wc -l)
-  expected=$("$cli" decompose "$shape" --tau "$t" --no-timing | tr -d ' \n' | grep -o '"stats":{[^}]*' | grep -o '"components":[0-9]*' | grep -o '[0-9]*$')
+  expected=$("$cli" decompose "$shape" --preset paper --tau "$t" --no-timing | tr -d ' \n' | grep -o '"stats":{[^}]*' | grep -o '"components":[0-9]*' | grep -o '[0-9]*$')
   [ "$shown" = "$expected" ] || fail "tau=$t: page shows $shown components, decompose gives $expected"
   [ "$drawn" = "$expected" ] || fail "tau=$t: page draws $drawn components, decompose gives $expected"
   counts+=("$shown")
