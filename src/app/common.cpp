@@ -165,6 +165,31 @@ void add_max_cuts(CLI::App& cmd, int& max_cuts) {
   cmd.add_option("--max-cuts", max_cuts, "Knapsack capacity n; -1 = the smallest n that resolves every minimum")
       ->check(integer_in(-1, kMaxCuts))
       ->capture_default_str();
+  cmd.add_option_function<std::string>(
+         "--cut-rule",
+         [&options](const std::string& name) { options.rule = name == "parts" ? CutRule::PartCuts : CutRule::Paper; },
+         "paper: resolve every minimum deeper than tau (Section 5); parts: make each cut whose strength is at least "
+         "--min-strength (docs/algorithm.md, Part cuts)")
+      ->check(CLI::IsMember({"paper", "parts"}))
+      ->default_str("paper");
+  cmd.add_option("--min-strength", options.parts.min_strength,
+                 "parts rule: the least strength of a cut (concavities of its reflex ends over its length)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd.add_option("--min-concavity", options.parts.min_concavity,
+                 "parts rule: minima shallower than this fraction of D count as no concavity")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd.add_option("--min-length", options.parts.min_length, "parts rule: no cut shorter than this fraction of D")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd.add_option("--min-part-area", options.parts.min_part_area,
+                 "parts rule: no cut that leaves a part of less than this fraction of the shape's area")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
+  cmd.add_option("--resolve-ends", options.parts.resolve_ends,
+                 "parts rule: true = an end's concavity counts only when the cut resolves it (one cut per minimum)")
+      ->capture_default_str();
 }
 
 void add_jobs(CLI::App& cmd, int& jobs, int least, const std::string& help) {

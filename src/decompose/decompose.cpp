@@ -10,6 +10,7 @@
 #include "alphadecomp/decompose.hpp"
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/limits.hpp"
+#include "alphadecomp/part_cuts.hpp"
 #include "decompose/split_exact.hpp"
 #include "decompose/stages.hpp"
 #include "decompose/steiner.hpp"
@@ -224,6 +225,14 @@ Decomposition detail::decompose_timed(const Shape& shape, const FeatureSet& feat
   using Clock = DecomposeClock;
   Laps laps(clock);
   Decomposition d;
+  if (options.rule == CutRule::PartCuts) {
+    PartCutStats part_stats;
+    d.cuts = part_cuts(shape, features, options.parts, &part_stats);
+    d.components = split(shape.polygon, d.cuts);
+    d.stats.candidates = part_stats.candidates;
+    for (const Cut& c : d.cuts) d.stats.objective += c.score;
+    return d;
+  }
   const CandidateCuts candidates = candidate_cuts(shape, features);
   laps.lap(&Clock::candidates);
   const Rejection rejection = early_rejection(shape, features, candidates.cuts, options.tau);

@@ -93,12 +93,17 @@ void shape_members(JsonOut& w, const std::string& input, const Shape& shape) {
 }
 
 // The members of "params" from alpha_max to engine, for the alpha method and features.
-void alpha_params(JsonOut& w, const FeatureSet& features, const FeatureOptions& o) {
+// `rule` names the part-cut rule between "alphas" and "engine" (members stay
+// in ascending order) when it is not the paper's.
+void alpha_params(JsonOut& w, const FeatureSet& features, const FeatureOptions& o,
+                  CutRule rule = CutRule::Paper) {
   w.key("alpha_max").value(o.alpha_max).key("alpha_min").value(o.alpha_min);
   w.key("alpha_steps").value(o.alphas.empty() ? o.alpha_steps : static_cast<int>(o.alphas.size()));
   w.key("alphas").begin_array();
   for (double a : features.alphas) w.value(a);
-  w.end_array().key("engine").plain(engine_name(o.engine));
+  w.end_array();
+  if (rule == CutRule::PartCuts) w.key("cut_rule").plain("parts");
+  w.key("engine").plain(engine_name(o.engine));
 }
 }  // namespace
 
@@ -267,9 +272,19 @@ namespace {
 // same whatever the default preset.
 void alpha_decomposition_params(JsonOut& w, const FeatureSet& features, const FeatureOptions& feature_options,
                                 const DecomposeOptions& decompose_options, Preset preset) {
-  alpha_params(w, features, feature_options);
+  alpha_params(w, features, feature_options, decompose_options.rule);
   w.key("max_cuts").value(decompose_options.max_cuts).key("method").plain("alpha");
+  if (decompose_options.rule == CutRule::PartCuts)
+    w.key("min_concavity")
+        .value(decompose_options.parts.min_concavity)
+        .key("min_length")
+        .value(decompose_options.parts.min_length)
+        .key("min_part_area")
+        .value(decompose_options.parts.min_part_area)
+        .key("min_strength")
+        .value(decompose_options.parts.min_strength);
   if (preset != Preset::Paper) w.key("preset").string(to_string(preset));
+  if (decompose_options.rule == CutRule::PartCuts) w.key("resolve_ends").value(decompose_options.parts.resolve_ends);
   w.key("solver")
       .plain(decompose_options.solver == Solver::Exact ? "exact" : "dp")
       .key("tau")
