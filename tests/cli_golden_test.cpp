@@ -208,7 +208,7 @@ TEST_P(GoldenExplore, Page) {
   expect_golden(golden, slurp(out));
 }
 
-INSTANTIATE_TEST_SUITE_P(File, GoldenExplore, ::testing::Values("two_chains.poly", "square_hole.geojson"),
+INSTANTIATE_TEST_SUITE_P(File, GoldenExplore, ::testing::Values("crlf.poly", "square_hole.geojson"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return test_name(info.param); });
 
 // ------------------------------------------------------------------ bad inputs

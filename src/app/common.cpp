@@ -159,12 +159,6 @@ void add_cut_options(CLI::App& cmd, DecomposeOptions& options) {
       ->check(CLI::IsMember({"dp", "exact"}))
       ->default_str("dp");
   add_max_cuts(cmd, options.max_cuts);
-}
-
-void add_max_cuts(CLI::App& cmd, int& max_cuts) {
-  cmd.add_option("--max-cuts", max_cuts, "Knapsack capacity n; -1 = the smallest n that resolves every minimum")
-      ->check(integer_in(-1, kMaxCuts))
-      ->capture_default_str();
   cmd.add_option_function<std::string>(
          "--cut-rule",
          [&options](const std::string& name) { options.rule = name == "parts" ? CutRule::PartCuts : CutRule::Paper; },
@@ -189,6 +183,12 @@ void add_max_cuts(CLI::App& cmd, int& max_cuts) {
       ->capture_default_str();
   cmd.add_option("--resolve-ends", options.parts.resolve_ends,
                  "parts rule: true = an end's concavity counts only when the cut resolves it (one cut per minimum)")
+      ->capture_default_str();
+}
+
+void add_max_cuts(CLI::App& cmd, int& max_cuts) {
+  cmd.add_option("--max-cuts", max_cuts, "Knapsack capacity n; -1 = the smallest n that resolves every minimum")
+      ->check(integer_in(-1, kMaxCuts))
       ->capture_default_str();
 }
 
