@@ -59,7 +59,13 @@ Polygon without_slits(const Polygon& p) {
       out.holes.push_back(std::move(loop));
     }
   }
-  for (const Ring& h : p.holes) out.holes.push_back(h);
+  // A cut can also join a hole to another missing region: the hole's ring
+  // walks it both ways, and each loop on either side is a hole of its own.
+  for (const Ring& h : p.holes) {
+    std::vector<Ring> hole_loops;
+    open_slits(h, hole_loops);
+    for (Ring& loop : hole_loops) out.holes.push_back(std::move(loop));
+  }
   return out;
 }
 
