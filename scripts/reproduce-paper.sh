@@ -76,7 +76,7 @@ stats "$out/table1-convolution/summary.csv" >"$out/stats-convolution.txt"
   echo "## Run times per shape (Table 1)"
   echo
   echo "Means per class in milliseconds; the paper's are in seconds on a 2.53 GHz Core 2 Duo (2012)."
-  echo "Tracing and normalisation are not in these columns (the paper's table starts from the polygon)."
+  echo 'The three stage columns start from the polygon, as the paper'"'"'s table does; `total` is `timing_ms.total`, which also counts reading, tracing and normalising the image.'
   echo
   echo "| class | engine | sources | bridges, pockets | cuts | total | paper's total |"
   echo "|---|---|---|---|---|---|---|"
