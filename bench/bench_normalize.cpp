@@ -13,23 +13,14 @@
 #include <random>
 
 #include "alphadecomp/geometry.hpp"
+#include "bench_shapes.hpp"
 #include "alphadecomp/trace.hpp"
 #include "geometry/sweep.hpp"
 
 namespace {
 using namespace alphadecomp;
-
-Polygon star(int n) {
-  std::mt19937 rng(2012);
-  std::uniform_real_distribution<double> radius(600, 1000);
-  Polygon p;
-  for (int i = 0; i < n; ++i) {
-    const double t = 2 * std::numbers::pi * i / n;
-    const double r = radius(rng);
-    p.outer.push_back({r * std::cos(t), r * std::sin(t)});
-  }
-  return p;
-}
+using bench::random_ring;
+using bench::unrounded_star;
 
 Polygon mask(int side) {
   Image img;
@@ -50,26 +41,18 @@ Polygon mask(int side) {
   return trace(img);
 }
 
-Polygon random_ring(int n) {
-  std::mt19937 rng(7);
-  std::uniform_int_distribution<int> coord(0, 100000);
-  Polygon p;
-  for (int i = 0; i < n; ++i) p.outer.push_back({static_cast<double>(coord(rng)), static_cast<double>(coord(rng))});
-  return p;
-}
-
 void run(benchmark::State& state, const Polygon& p) {
   for (auto _ : state) benchmark::DoNotOptimize(normalize_all(p));
   state.counters["vertices"] = static_cast<double>(p.vertex_count());
   state.SetComplexityN(static_cast<std::int64_t>(p.vertex_count()));
 }
 
-void BM_NormalizeStar(benchmark::State& state) { run(state, star(static_cast<int>(state.range(0)))); }
+void BM_NormalizeStar(benchmark::State& state) { run(state, unrounded_star(static_cast<int>(state.range(0)))); }
 void BM_NormalizeMask(benchmark::State& state) { run(state, mask(static_cast<int>(state.range(0)))); }
 void BM_NormalizeRandomRing(benchmark::State& state) { run(state, random_ring(static_cast<int>(state.range(0)))); }
 
 void BM_SimplicitySweep(benchmark::State& state) {
-  const Polygon p = star(static_cast<int>(state.range(0)));
+  const Polygon p = unrounded_star(static_cast<int>(state.range(0)));
   const IPolygon g = to_grid(grid_for_bounds(-1000, -1000, 1000, 1000), p);
   for (auto _ : state) benchmark::DoNotOptimize(sweep::is_simple_and_nested(g));
   state.SetComplexityN(static_cast<std::int64_t>(p.vertex_count()));

@@ -20,32 +20,15 @@
 #endif
 
 #include "alphadecomp/geometry.hpp"
+#include "bench_shapes.hpp"
 #include "geometry/sweep.hpp"
 
 namespace {
 using namespace alphadecomp;
+using bench::random_ring;
+using bench::unrounded_star;
 
-Polygon star(int n) {
-  std::mt19937 rng(2012);
-  std::uniform_real_distribution<double> radius(600, 1000);
-  Polygon p;
-  for (int i = 0; i < n; ++i) {
-    const double t = 2 * std::numbers::pi * i / n;
-    const double r = radius(rng);
-    p.outer.push_back({r * std::cos(t), r * std::sin(t)});
-  }
-  return p;
-}
-
-Polygon random_ring(int n) {
-  std::mt19937 rng(7);
-  std::uniform_int_distribution<int> coord(0, 100000);
-  Polygon p;
-  for (int i = 0; i < n; ++i) p.outer.push_back({static_cast<double>(coord(rng)), static_cast<double>(coord(rng))});
-  return p;
-}
-
-Polygon input(int which) { return which == 0 ? random_ring(2000) : star(100000); }
+Polygon input(int which) { return which == 0 ? random_ring(2000) : unrounded_star(100000); }
 
 IPolygon on_grid(const Polygon& p) {
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
