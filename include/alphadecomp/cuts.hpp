@@ -61,7 +61,7 @@ struct Rejection {
   int pruned = 0;         // a minimum's cut to the outside beyond its backup and partners
 };
 
-// Section 5.1's early rejection (docs/notes/cuts.md has the exact rules):
+// Section 5.1's early rejection (docs/algorithm.md, "Early rejection", has the exact rules):
 // intolerable means concavity > tau.
 Rejection early_rejection(const Shape& shape, const FeatureSet& features, const std::vector<Cut>& cuts, double tau);
 
@@ -94,7 +94,7 @@ std::vector<std::pair<int, int>> conflicting_cut_sets(const std::vector<Cut>& di
 
 // Repair for a reflex minimum that no kept diagonal resolves: up to `limit`
 // proper diagonals of P from v to vertices of P~ that resolve v alone, best
-// score first (docs/notes/cuts.md).
+// score first (docs/algorithm.md, "Cut sets and conflicts").
 std::vector<Cut> repair_cuts(const Shape& shape, const FeatureSet& features, VertexRef v, int limit);
 
 // Two proper diagonals of P cross (they meet other than at a shared endpoint).

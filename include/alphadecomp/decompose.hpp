@@ -63,7 +63,7 @@ struct CutStats {
   int conflicts = 0;
   int unresolved = 0;           // intolerable minima no cut set could resolve
   int repaired = 0;             // intolerable minima only repair cuts (not CDT diagonals) resolve
-  int steiner = 0;              // cuts that end at a Steiner point on an edge of P (docs/notes/steiner.md)
+  int steiner = 0;              // cuts that end at a Steiner point on an edge of P (docs/algorithm.md, "Steiner cuts")
   int backups = 0;              // chosen two-cut sets replaced by one backup cut (docs/algorithm.md, Cuts)
   double objective = 0;         // total score of the chosen cuts
 };

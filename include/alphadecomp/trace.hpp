@@ -41,7 +41,7 @@ Image decode_image(const unsigned char* bytes, std::size_t size, const std::stri
 // so every hole) 4-connected. The boundary follows pixel edges with each
 // straight run as one edge; the area equals the pixel count exactly. Where two
 // pixels of one component touch only at a corner the boundary would touch
-// itself; the tracer keeps the polygon simple there (see docs/notes/trace.md).
+// itself; the tracer keeps the polygon simple there (docs/algorithm.md, "Diagonal pinches").
 // Outer boundary CCW, holes CW, rings start at their lexicographically
 // smallest vertex.
 
