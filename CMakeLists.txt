@@ -260,16 +260,30 @@ if(ALPHADECOMP_PYTHON)
 endif()
 
 # ---------------------------------------------------------------- bit-identical on MPEG-7
-# Every 50th MPEG-7 image through bridges, features and decompose at 14 alpha
-# with both engines, against the recorded digests (scripts/check-identical.sh;
-# run it by hand on all 1400, or against a reference build). Skips (77)
-# without the data.
+# MPEG-7 images through bridges, features and decompose at 14 alpha with both
+# engines, against the digests recorded for all 1400
+# (tests/data/identical/mpeg7_14_alpha.txt, scripts/check-identical.sh). The
+# whole set costs about 25 CPU-minutes, more than the rest of the suite
+# together, so ctest takes every N-th image by name (a fixed stride, the same
+# images every run) and N = 1 checks all 1400. Sanitized runs are about ten
+# times slower, hence the sparser stride there. Skips (77) without the data.
 if(ALPHADECOMP_TESTS)
+  if(ALPHADECOMP_SANITIZE)
+    set(identical_every 50)
+  else()
+    set(identical_every 10)
+  endif()
+  set(ALPHADECOMP_IDENTICAL_EVERY ${identical_every} CACHE STRING
+      "The bit-identical test checks every N-th MPEG-7 image (1 = all 1400)")
+  math(EXPR identical_timeout "${ALPHADECOMP_TEST_TIMEOUT} * 20 / ${ALPHADECOMP_IDENTICAL_EVERY}")
+  if(identical_timeout LESS ALPHADECOMP_TEST_TIMEOUT)
+    set(identical_timeout ${ALPHADECOMP_TEST_TIMEOUT})
+  endif()
   add_test(NAME mpeg7_bit_identical_14_alpha
-    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-identical.sh --cli $<TARGET_FILE:alphadecomp_cli> --every 50
-            --data ${ALPHADECOMP_DATA_DIR})
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-identical.sh --cli $<TARGET_FILE:alphadecomp_cli>
+            --every ${ALPHADECOMP_IDENTICAL_EVERY} --jobs 2 --data ${ALPHADECOMP_DATA_DIR})
   set_tests_properties(mpeg7_bit_identical_14_alpha PROPERTIES LABELS data SKIP_RETURN_CODE 77
-    TIMEOUT ${ALPHADECOMP_TEST_TIMEOUT})
+    PROCESSORS 2 TIMEOUT ${identical_timeout})
 endif()
 
 # ---------------------------------------------------------------- eval against gt_eval.py

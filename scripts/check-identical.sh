@@ -11,9 +11,11 @@
 #   - with $ALPHADECOMP_REFERENCE (another alphadecomp, for example a build of
 #     main) run on the same images, when that is set;
 #   - else with the digests recorded in tests/data/identical/mpeg7_14_alpha.txt
-#     (every 50th image), which ALPHADECOMP_UPDATE_GOLDEN=1 rewrites for the
+#     (all 1400 images), which ALPHADECOMP_UPDATE_GOLDEN=1 rewrites for the
 #     images checked.
-# --every N checks every N-th image only (sorted by name; ctest uses 20).
+# --every N checks every N-th image only (sorted by name, so always the same
+# images); ctest takes N from ALPHADECOMP_IDENTICAL_EVERY (10, or 50 in a
+# sanitized build). Without --every all 1400 are checked.
 # The images are $ALPHADECOMP_DATA/mpeg7 (else DIR/mpeg7, else ../shared/data/mpeg7);
 # without them the script says so and exits 77 (skipped).
 # Exit 0: all the same; 1: differences (the images are listed); 2: usage.
