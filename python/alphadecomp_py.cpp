@@ -601,7 +601,7 @@ std::optional<Shape> shape_from_memory(const py::object& outer, const py::object
 Options decompose_options(const py::object& alpha, const py::object& tau, const py::object& method,
                           const py::object& steps, const py::object& solver, const py::object& engine,
                           const py::object& alphas, const py::object& max_cuts, const py::object& acd_measure,
-                          const py::object& preset) {
+                          const py::object& preset, const py::object& min_strength, const py::object& min_part_area) {
   Options o = preset_options(parse_preset(text_option(preset, "preset")));
   if (!method.is_none()) o.method = method_from(method);
   o.features = feature_options(o.features, alpha, steps, alphas, engine);
@@ -609,6 +609,12 @@ Options decompose_options(const py::object& alpha, const py::object& tau, const 
   if (!solver.is_none()) o.decompose.solver = solver_from(solver);
   if (!max_cuts.is_none()) o.decompose.max_cuts = static_cast<int>(integer_option(max_cuts, "max_cuts", -1, kMaxCuts));
   if (!acd_measure.is_none()) o.acd.measure = acd_measure_from_name(text_option(acd_measure, "acd_measure"));
+  if (!min_strength.is_none()) {
+    o.decompose.parts.min_strength = number_option(min_strength, "min_strength");
+    if (o.decompose.parts.min_strength <= 0)
+      throw InputError("min_strength: must be a number > 0, got " + repr_of(min_strength));
+  }
+  if (!min_part_area.is_none()) o.decompose.parts.min_part_area = number_option(min_part_area, "min_part_area", 0, 0.5);
   return o;
 }
 
@@ -618,9 +624,11 @@ PyDecomposition run_decompose(const py::object& outer, const py::object& holes, 
                               const py::object& tau, const py::object& method, const py::object& steps,
                               const py::object& solver, const py::object& engine, const py::object& alphas,
                               const py::object& max_cuts, const py::object& acd_measure, const py::object& preset,
-                              const py::object& background, const py::object& origin, const py::object& pixel_size) {
+                              const py::object& background, const py::object& origin, const py::object& pixel_size,
+                              const py::object& min_strength, const py::object& min_part_area) {
   PyDecomposition d;
-  d.options = decompose_options(alpha, tau, method, steps, solver, engine, alphas, max_cuts, acd_measure, preset);
+  d.options = decompose_options(alpha, tau, method, steps, solver, engine, alphas, max_cuts, acd_measure, preset,
+                                min_strength, min_part_area);
   const MaskPlacement placement = mask_placement(background, origin, pixel_size);
   d.shape = shape_from(outer, holes, &placement);
   py::gil_scoped_release unlocked;
@@ -786,10 +794,12 @@ py::list run_decompose_many(const py::iterable& items, int jobs, const std::stri
                             const py::object& steps, const py::object& solver, const py::object& engine,
                             const py::object& alphas, const py::object& max_cuts, const py::object& acd_measure,
                             const py::object& preset, const py::object& background, const py::object& origin,
-                            const py::object& pixel_size) {
+                            const py::object& pixel_size, const py::object& min_strength,
+                            const py::object& min_part_area) {
   if (on_error != "raise" && on_error != "return") throw InputError("on_error: '" + on_error + "' is not one of raise, return");
   if (jobs < 0) throw InputError("jobs: must be >= 0 (0: all cores)");
-  const Options options = decompose_options(alpha, tau, method, steps, solver, engine, alphas, max_cuts, acd_measure, preset);
+  const Options options = decompose_options(alpha, tau, method, steps, solver, engine, alphas, max_cuts, acd_measure,
+                                            preset, min_strength, min_part_area);
   const MaskPlacement placement = mask_placement(background, origin, pixel_size);
   const py::list no_holes;
 
@@ -1084,7 +1094,8 @@ void bind_functions(py::module_& m) {
         py::arg("solver") = py::none(), py::arg("engine") = py::none(), py::arg("alphas") = py::none(),
         py::arg("max_cuts") = py::none(), py::arg("acd_measure") = py::none(),
         py::arg("preset") = to_string(kDefaultPreset), py::kw_only(), py::arg("background") = py::none(),
-        py::arg("origin") = py::none(), py::arg("pixel_size") = py::none(),
+        py::arg("origin") = py::none(), py::arg("pixel_size") = py::none(), py::arg("min_strength") = py::none(),
+        py::arg("min_part_area") = py::none(),
         "The alpha-decomposition (method='alpha') or the ACD baseline (method='acd') of a polygon.\n\n"
         "outer: the shape. An N x 2 array of the outer ring (holes: a list of such arrays), or (outer, holes)\n"
         "in one; a Shape from normalize(); a 2-D numpy mask (bool, integers or floats; every value other than\n"
@@ -1096,11 +1107,15 @@ void bind_functions(py::module_& m) {
         ".geojson file; several polygons that stay apart are refused (decompose each).\n\n"
         "preset: 'paper' (the paper's parameters) or 'natural' (cuts closer to people's); every other\n"
         "argument left at None takes the preset's value (paper: alpha (0.05, 1) in 8 steps, tau 0.05,\n"
-        "solver 'dp', engine 'medial', max_cuts -1, acd_measure 'sl').\n"
+        "solver 'dp', engine 'medial', max_cuts -1, acd_measure 'sl'; natural: the same, with part cuts,\n"
+        "min_strength 0.3 and min_part_area 0.01, where tau, solver and max_cuts have no effect).\n"
         "alpha: (min, max) sampled geometrically in `steps` samples (0: continuous), or one number;\n"
         "alphas: explicit samples, overriding alpha. tau: concavity tolerance, a fraction of D.\n"
         "solver: 'dp' (Eqs. 4-5) or 'exact' (GLPK). engine: 'medial' or 'convolution'.\n"
         "max_cuts: knapsack capacity, -1 = automatic.\n"
+        "min_strength: natural's part cuts: a cut is made while its strength (the concavities it resolves over\n"
+        "its length, in units of D) is at least this. min_part_area: no part cut leaves a part below this\n"
+        "fraction of the area (0 to 0.5).\n"
         "acd_measure: for method='acd', 'sl' (straight line to the bridge), 'sp' (shortest path inside\n"
         "the pocket) or 'hybrid'.");
 
@@ -1110,6 +1125,7 @@ void bind_functions(py::module_& m) {
         py::arg("engine") = py::none(), py::arg("alphas") = py::none(), py::arg("max_cuts") = py::none(),
         py::arg("acd_measure") = py::none(), py::arg("preset") = to_string(kDefaultPreset),
         py::arg("background") = py::none(), py::arg("origin") = py::none(), py::arg("pixel_size") = py::none(),
+        py::arg("min_strength") = py::none(), py::arg("min_part_area") = py::none(),
         "decompose() of every item on `jobs` threads (0: all cores), the GIL released; a list of Decomposition\n"
         "in input order, whatever the number of threads. Each item is what decompose() takes as `outer`:\n"
         "(outer, holes), a ring, a Shape, a mask, a geometry. The options apply to every item.\n"

@@ -1,6 +1,7 @@
 // --preset on every subcommand that decomposes, and `eval` as a user drives it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -21,8 +22,10 @@ const char* kComb =
     "POLYGON ((0 0, 60 0, 60 40, 52 40, 52 10, 44 10, 44 40, 36 40, 36 10, 28 10, 28 40, 20 40, 20 10, 12 10, 12 40, "
     "4 40, 4 10, 0 10, 0 0))";
 
+// The report alone: stderr (a note on options that do not apply) goes elsewhere.
 json decompose(const fs::path& in, const std::string& options) {
-  const CliRun r = run_cli("decompose " + in.string() + " --no-timing " + options);
+  const CliRun r = alphadecomp::testing::run_shell("{ " + std::string(ALPHADECOMP_CLI) + " decompose " + in.string() +
+                                                   " --no-timing " + options + " 2>/dev/null; }");
   EXPECT_EQ(r.code, 0) << r.out;
   return json::parse(r.out);
 }
@@ -79,6 +82,24 @@ TEST(CliPreset, ExplicitOptionsOverrideThePreset) {
   }
   // An option given at its paper value is still the same report.
   EXPECT_EQ(decompose(in, "--tau 0.05 --alpha-min 0.05"), decompose(in, ""));
+}
+
+TEST(CliPreset, OptionsThatPartCutsIgnoreAreNamedInANote) {
+  TempDir t;
+  const fs::path in = t.write("comb.wkt", kComb);
+  const std::string note = "note: --tau, --max-cuts have no effect on part cuts (--preset natural)";
+  const CliRun natural = run_cli("decompose " + in.string() + " --no-timing --tau 0.3 --max-cuts 5 -o " +
+                                 (t.path() / "n.json").string());
+  EXPECT_EQ(natural.code, 0);
+  EXPECT_NE(natural.out.find(note), std::string::npos) << natural.out;
+  EXPECT_EQ(std::count(natural.out.begin(), natural.out.end(), '\n'), 1) << natural.out;
+  // Where they apply (the paper's rule, or ACD's tau) there is no note.
+  for (const char* quiet : {"--preset paper --tau 0.3 --max-cuts 5", "--method acd --tau 0.3",
+                            "--min-strength 0.5"}) {
+    const CliRun r = run_cli("decompose " + in.string() + " --no-timing -o " + (t.path() / "q.json").string() + " " + quiet);
+    EXPECT_EQ(r.code, 0);
+    EXPECT_EQ(r.out, "") << quiet;
+  }
 }
 
 TEST(CliPreset, UnknownPresetIsBadUsage) {

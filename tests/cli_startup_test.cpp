@@ -39,11 +39,12 @@ TEST(CliStartup, HasTheLibraryLinkedIn) {
 }
 
 TEST(CliStartup, ExactSolverRunsAndAgreesWithTheDpOnAComb) {
-  // The comb's four notches: the exact program and the DP agree on it.
+  // The comb's four notches: the exact program and the DP agree on it (the
+  // solvers are the paper's cut selection).
   const auto dp = run_shell("echo " + kComb + " | " + std::string(ALPHADECOMP_CLI) +
-                            " decompose - --format wkt --no-timing");
+                            " decompose - --format wkt --no-timing --preset paper");
   const auto exact = run_shell("echo " + kComb + " | " + std::string(ALPHADECOMP_CLI) +
-                               " decompose - --format wkt --no-timing --solver exact");
+                               " decompose - --format wkt --no-timing --preset paper --solver exact");
   ASSERT_EQ(dp.code, 0) << dp.out;
   ASSERT_EQ(exact.code, 0) << exact.out;
   EXPECT_NE(exact.out.find("\"solver\": \"exact\""), std::string::npos);

@@ -211,7 +211,7 @@ TEST(Cli, ElbowGivesTwoComponentsWithEitherSolver) {
   TempDir t;
   const fs::path in = t.write("elbow.wkt", kElbow);
   for (const char* solver : {"dp", "exact"}) {
-    const CliRun r = run_cli("decompose " + in.string() + " --check --solver " + solver);
+    const CliRun r = run_cli("decompose " + in.string() + " --check --preset paper --solver " + solver);
     ASSERT_EQ(r.code, 0) << r.out;
     EXPECT_EQ(json::parse(r.out)["components"].size(), 2u) << solver;
   }

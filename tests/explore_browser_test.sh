@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Opens the explorer page in headless Chromium (issue 10): moves the alpha
-# slider and checks that the drawn bridges change, moves the tau slider and
-# checks that the component count shown is the one `alphadecomp decompose`
-# gives at that tau, draws a page whose file name holds "<!--<script>", and
+# Opens the explorer page in headless Chromium: moves the alpha slider and
+# checks that the drawn bridges change, moves the tau slider (paper) and the
+# min strength slider (natural) and checks that the component count shown is
+# the one `alphadecomp decompose` gives at that value, draws a page whose file name holds "<!--<script>", and
 # saves a screenshot.
 #   explore_browser_test.sh ALPHADECOMP_CLI OUT_DIR
 # Exits 77 (skipped) when chromium is not installed.
@@ -69,6 +69,22 @@ for t in 0.01 0.05 0.1 0.2 0.3 0.6; do
 done
 [ "$(printf '%s\n' "${counts[@]}" | sort -u | wc -l)" -ge 3 ] || fail "the component count did not change with tau: ${counts[*]}"
 [ "${counts[0]}" -gt "${counts[-1]}" ] || fail "raising tau did not lower the component count: ${counts[*]}"
+
+# min strength: under the natural preset the slider runs over part cuts'
+# min_strength, and the count shown is decompose's at the same min_strength.
+npage=$out/comb-explore-natural.html
+"$cli" explore "$shape" --preset natural -o "$npage"
+ncounts=()
+for s in 0.1 0.3 1 3; do
+  dom=$(chrome --virtual-time-budget=3000 --dump-dom "file://$npage#min_strength=$s")
+  grep -q '<label for="tau" class="knob-name">min strength</label>' <<<"$dom" || fail "natural: the slider is not labelled min strength"
+  shown=$(output component-count <<<"$dom")
+  expected=$("$cli" decompose "$shape" --preset natural --min-strength "$s" --no-timing | tr -d ' \n' | grep -o '"stats":{[^}]*' | grep -o '"components":[0-9]*' | grep -o '[0-9]*$')
+  [ "$shown" = "$expected" ] || fail "natural min_strength=$s: page shows $shown components, decompose gives $expected"
+  ncounts+=("$shown")
+  echo "natural min_strength=$s: $shown components"
+done
+[ "$(printf '%s\n' "${ncounts[@]}" | sort -u | wc -l)" -ge 2 ] || fail "the component count did not change with min strength: ${ncounts[*]}"
 
 # A file name that once kept the page from drawing anything: "<!--<script>"
 # in the embedded JSON put the HTML parser into the script's double escaped

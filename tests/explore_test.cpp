@@ -1,4 +1,4 @@
-// The explorer page's data (issue 10): per-alpha P~ against the hierarchy,
+// The explorer page's data: per-alpha P~ against the hierarchy,
 // tau stops against decompose(), and the page's size and self-containment.
 #include <gtest/gtest.h>
 
@@ -124,6 +124,43 @@ TEST(Explore, EachStopIsTheDecompositionAtThatTau) {
   EXPECT_GE(counts.size(), 3u);
   EXPECT_EQ(d.taus.back().decomposition.components.size(), 1u);
   EXPECT_EQ(d.taus.back().intolerable, 0);
+}
+
+TEST(Explore, UnderPartCutsEachStopIsTheDecompositionAtThatMinStrength) {
+  const Shape s = demo("comb");
+  ExploreOptions o;
+  o.decompose = preset_options(Preset::Natural).decompose;
+  const ExploreData d = explore_data(s, o);
+  EXPECT_EQ(d.knob, ExploreKnob::MinStrength);
+  ASSERT_GE(d.taus.size(), 3u);
+  EXPECT_EQ(d.taus[static_cast<std::size_t>(d.initial_tau)].min_strength, o.decompose.parts.min_strength);
+  std::set<std::size_t> counts;
+  for (std::size_t i = 0; i < d.taus.size(); ++i) {
+    const ExploreTau& t = d.taus[i];
+    // The stop's decomposition holds from just above the stop before: check it
+    // halfway (above the last stop, at twice its value).
+    std::vector<double> values{t.min_strength};
+    if (i + 1 == d.taus.size()) values.push_back(2 * t.min_strength);
+    else if (i > 0) values.push_back(0.5 * (d.taus[i - 1].min_strength + t.min_strength));
+    for (const double at : values) {
+      Options full = preset_options(Preset::Natural);
+      full.decompose.parts.min_strength = at;
+      const Result r = decompose(s, full);
+      ASSERT_EQ(t.decomposition.components.size(), r.decomposition.components.size()) << "min_strength " << at;
+      for (std::size_t c = 0; c < r.decomposition.components.size(); ++c)
+        EXPECT_EQ(t.decomposition.components[c].outer, r.decomposition.components[c].outer) << "min_strength " << at;
+    }
+    DecomposeOptions at = o.decompose;
+    at.parts.min_strength = t.min_strength;
+    EXPECT_EQ(check(s, d.hierarchy.features, t.decomposition, at), "");
+    counts.insert(t.decomposition.components.size());
+  }
+  EXPECT_GE(counts.size(), 2u);
+  EXPECT_EQ(d.taus.back().decomposition.cuts.size(), 0u);
+  EXPECT_EQ(d.taus.back().intolerable, 0);
+  const nlohmann::json page = page_data(explore_page(s, d, o));
+  EXPECT_EQ(page["knob"], "min_strength");
+  EXPECT_EQ(page["taus"][0]["min_strength"], d.taus[0].min_strength);
 }
 
 TEST(Explore, AlphaViewsHoldEveryBridgeOfTheirSample) {

@@ -195,11 +195,13 @@ def decompose(
     alphas: Optional[Sequence[float]] = None,
     max_cuts: Optional[int] = None,
     acd_measure: Optional[str] = None,
-    preset: str = "paper",
+    preset: str = "natural",
     *,
     background: Optional[Union[bool, float]] = None,
     origin: Optional[Tuple[float, float]] = None,
     pixel_size: Optional[Pair] = None,
+    min_strength: Optional[float] = None,
+    min_part_area: Optional[float] = None,
 ) -> Decomposition: ...
 def decompose_many(
     items: Iterable[ShapeLike],
@@ -215,10 +217,12 @@ def decompose_many(
     alphas: Optional[Sequence[float]] = None,
     max_cuts: Optional[int] = None,
     acd_measure: Optional[str] = None,
-    preset: str = "paper",
+    preset: str = "natural",
     background: Optional[Union[bool, float]] = None,
     origin: Optional[Tuple[float, float]] = None,
     pixel_size: Optional[Pair] = None,
+    min_strength: Optional[float] = None,
+    min_part_area: Optional[float] = None,
 ) -> List[Union[Decomposition, InputError, GeometryError, LimitError]]: ...
 def features(
     outer: ShapeLike,

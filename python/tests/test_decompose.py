@@ -223,3 +223,26 @@ def test_explicit_arguments_override_the_preset(comb):
 def test_unknown_preset_is_an_input_error(comb):
     with pytest.raises(ad.InputError, match="unknown preset 'people'"):
         ad.decompose(*comb, preset="people")
+
+
+def test_part_cut_keywords_set_natural_thresholds(comb):
+    default = ad.decompose(*comb)
+    params = json.loads(default.json())["params"]
+    assert (params["min_strength"], params["min_part_area"]) == (0.3, 0.01)
+    strict = ad.decompose(*comb, min_strength=100.0, min_part_area=0.2)
+    params = json.loads(strict.json())["params"]
+    assert (params["min_strength"], params["min_part_area"]) == (100.0, 0.2)
+    assert len(strict) <= len(default)
+    assert len(ad.decompose(*comb, min_strength=1e9)) == 1
+    many = ad.decompose_many([comb, comb], jobs=1, min_strength=100.0)
+    assert [len(r) for r in many] == [len(strict)] * 2
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"min_strength": 0}, "min_strength: must be a number > 0"),
+    ({"min_strength": "strong"}, "min_strength: expected a number"),
+    ({"min_part_area": 0.6}, "min_part_area: must be a number from 0 to 0.5"),
+])
+def test_bad_part_cut_keywords_are_input_errors(comb, kwargs, message):
+    with pytest.raises(ad.InputError, match=message):
+        ad.decompose(*comb, **kwargs)

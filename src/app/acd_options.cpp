@@ -1,5 +1,8 @@
 #include "app/acd_options.hpp"
 
+#include <iostream>
+#include <sstream>
+
 namespace alphadecomp::cli {
 
 namespace {
@@ -8,12 +11,22 @@ std::vector<std::string> preset_names() {
   for (Preset p : all_presets()) names.emplace_back(to_string(p));
   return names;
 }
+
+// What natural sets over paper, in command-line terms, so that --help cannot
+// drift from preset_options().
+std::string natural_settings() {
+  const PartCutOptions p = preset_options(Preset::Natural).decompose.parts;
+  std::ostringstream s;
+  s << "--cut-rule parts --min-strength " << p.min_strength << " --min-part-area " << p.min_part_area;
+  return s.str();
+}
 }  // namespace
 
 void add_preset(CLI::App& cmd, std::string& preset) {
   cmd.add_option("--preset", preset,
-                 "paper: the paper's alpha-decomposition; natural: cuts closer to the ones people make. "
-                 "Options given explicitly override the preset's values (the defaults shown are paper's)")
+                 "paper: the paper's alpha-decomposition; natural: cuts closer to the ones people make (" +
+                     natural_settings() +
+                     "). Options given explicitly override the preset's values; the defaults shown are paper's")
       ->check(CLI::IsMember(preset_names()))
       ->capture_default_str();
 }
@@ -71,6 +84,19 @@ Options resolve_options(const CLI::App& cmd, const MethodArgs& args) {
   if (given(cmd, "--acd-weights")) {
     o.acd.weights.concavity = args.acd_weights.at(0);
     o.acd.weights.distance = args.acd_weights.at(1);
+  }
+  // Part cuts have their own threshold, so these options would be ignored
+  // without a word; say so once, on stderr, and go on.
+  if (o.method == Method::Alpha && o.decompose.rule == CutRule::PartCuts) {
+    std::string unused;
+    int count = 0;
+    for (const char* name : {"--tau", "--solver", "--max-cuts"})
+      if (given(cmd, name)) unused += std::string(count++ ? ", " : "") + name;
+    if (count > 0)
+      std::cerr << "alphadecomp " << cmd.get_name() << ": note: " << unused << (count > 1 ? " have" : " has")
+                << " no effect on part cuts ("
+                << (given(cmd, "--cut-rule") ? "--cut-rule parts" : "--preset " + std::string(to_string(o.preset)))
+                << "), whose threshold is --min-strength; --cut-rule paper or --preset paper uses " << (count > 1 ? "them" : "it") << "\n";
   }
   return o;
 }

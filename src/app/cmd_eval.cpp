@@ -33,7 +33,7 @@ void add_eval(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--preset", args->presets,
                   "Presets of alpha-decomposition to score, comma-separated; each is a method labelled by its name. "
-                  "Options given explicitly override the presets' values (the defaults shown are paper's)")
+                  "Options given explicitly override the presets' values; the defaults shown are paper's (see decompose --help for natural's)")
       ->delimiter(',')
       ->check(CLI::IsMember({"paper", "natural"}))
       ->capture_default_str();

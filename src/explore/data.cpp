@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/explore.hpp"
 #include "alphadecomp/limits.hpp"
+#include "alphadecomp/part_cuts.hpp"
 
 namespace alphadecomp {
 namespace {
@@ -33,6 +35,27 @@ std::vector<std::size_t> view_indices(std::size_t samples, int max_views) {
 int count_intolerable(const FeatureSet& features, double tau) {
   return static_cast<int>(std::count_if(features.features.begin(), features.features.end(),
                                         [tau](const Feature& f) { return f.concavity > tau; }));
+}
+
+int count_cut_minima(const FeatureSet& features, const std::vector<Cut>& cuts) {
+  return static_cast<int>(std::count_if(features.features.begin(), features.features.end(), [&](const Feature& f) {
+    return std::any_of(cuts.begin(), cuts.end(),
+                       [&](const Cut& c) { return c.from == f.vertex || c.to == f.vertex; });
+  }));
+}
+
+// The stops, ascending: `least`, the largest max_stops - 2 distinct values,
+// and `initial`.
+std::vector<double> ladder(std::vector<double> values, double least, double initial, int max_stops) {
+  std::sort(values.begin(), values.end(), std::greater<>());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  const auto room = static_cast<std::size_t>(std::max(max_stops - 2, 1));
+  if (values.size() > room) values.resize(room);
+  values.push_back(least);
+  values.push_back(initial);
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  return values;
 }
 
 }  // namespace
@@ -81,15 +104,24 @@ std::vector<double> tau_stops(const FeatureSet& features, double tau_min, double
   std::vector<double> concavities;
   for (const Feature& f : features.features)
     if (f.concavity >= tau_min) concavities.push_back(f.concavity);
-  std::sort(concavities.begin(), concavities.end(), std::greater<>());
-  concavities.erase(std::unique(concavities.begin(), concavities.end()), concavities.end());
-  const auto room = static_cast<std::size_t>(std::max(max_taus - 2, 1));
-  if (concavities.size() > room) concavities.resize(room);
-  concavities.push_back(tau_min);
-  concavities.push_back(initial);
-  std::sort(concavities.begin(), concavities.end());
-  concavities.erase(std::unique(concavities.begin(), concavities.end()), concavities.end());
-  return concavities;
+  return ladder(std::move(concavities), tau_min, initial, max_taus);
+}
+
+std::vector<double> strength_stops(const Shape& shape, const FeatureSet& features, const PartCutOptions& options,
+                                   double strength_min, int max_taus) {
+  if (!std::isfinite(strength_min) || strength_min <= 0)
+    throw InputError("strength_min must be a finite number > 0");
+  PartCutOptions lowest = options;
+  lowest.min_strength = std::min(strength_min, options.min_strength);
+  std::vector<double> strengths;
+  for (const Cut& c : part_cuts(shape, features, lowest))
+    if (c.score >= lowest.min_strength) strengths.push_back(c.score);
+  // Just above the strongest cut nothing is cut, as tau's top stop leaves
+  // nothing intolerable.
+  if (!strengths.empty())
+    strengths.push_back(std::nextafter(*std::max_element(strengths.begin(), strengths.end()),
+                                       std::numeric_limits<double>::infinity()));
+  return ladder(std::move(strengths), lowest.min_strength, options.min_strength, max_taus);
 }
 
 ExploreData explore_data(const Shape& shape, const ExploreOptions& options) {
@@ -102,7 +134,11 @@ ExploreData explore_data(const Shape& shape, const ExploreOptions& options) {
   data.hierarchy = pocket_hierarchy(shape, sampled.alphas, sampled.bridges);
   const FeatureSet& fs = data.hierarchy.features;
   const std::vector<std::size_t> views = view_indices(sampled.alphas.size(), options.max_alpha_views);
-  const std::vector<double> stops = tau_stops(fs, options.tau_min, options.decompose.tau, options.max_taus);
+  data.knob = options.decompose.rule == CutRule::PartCuts ? ExploreKnob::MinStrength : ExploreKnob::Tau;
+  const bool by_tau = data.knob == ExploreKnob::Tau;
+  const std::vector<double> stops =
+      by_tau ? tau_stops(fs, options.tau_min, options.decompose.tau, options.max_taus)
+             : strength_stops(shape, fs, options.decompose.parts, options.strength_min, options.max_taus);
   // Each view holds P~ of its sample and each stop a decomposition of P.
   const std::uint64_t vertices = shape.polygon.vertex_count();
   if ((views.size() + stops.size()) * vertices > kMaxExploreViewVertices)
@@ -119,15 +155,16 @@ ExploreData explore_data(const Shape& shape, const ExploreOptions& options) {
     data.alphas.push_back(std::move(a));
   }
   data.simplified = simplified_polygon(shape, fs);
-  const double initial = options.decompose.tau;
-  for (const double tau : stops) {
+  const double initial = by_tau ? options.decompose.tau : options.decompose.parts.min_strength;
+  for (const double stop : stops) {
     DecomposeOptions o = options.decompose;
-    o.tau = tau;
     ExploreTau t;
-    t.tau = tau;
+    (by_tau ? o.tau : o.parts.min_strength) = stop;
+    t.tau = o.tau;
+    t.min_strength = by_tau ? 0 : stop;
     t.decomposition = decompose(shape, fs, o);
-    t.intolerable = count_intolerable(fs, tau);
-    if (tau == initial) data.initial_tau = static_cast<int>(data.taus.size());
+    t.intolerable = by_tau ? count_intolerable(fs, stop) : count_cut_minima(fs, t.decomposition.cuts);
+    if (stop == initial) data.initial_tau = static_cast<int>(data.taus.size());
     data.taus.push_back(std::move(t));
   }
   return data;

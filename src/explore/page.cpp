@@ -179,7 +179,7 @@ json stats_json(const Decomposition& d) {
           {"unresolved", s.unresolved},       {"repaired", s.repaired},     {"objective", s.objective}};
 }
 
-json tau_json(const VertexIndex& index, const Grid& grid, const ExploreTau& t) {
+json tau_json(const VertexIndex& index, const Grid& grid, const ExploreTau& t, ExploreKnob knob) {
   json components = json::array();
   for (const Polygon& c : t.decomposition.components) {
     json rings = json::array({index.ring(c.outer, grid)});
@@ -189,11 +189,13 @@ json tau_json(const VertexIndex& index, const Grid& grid, const ExploreTau& t) {
   json cuts = json::array();
   for (const Cut& c : t.decomposition.cuts)
     cuts.push_back({c.from.boundary, c.from.index, c.to.boundary, c.to.index, c.score});
-  return {{"tau", t.tau},
-          {"intolerable", t.intolerable},
-          {"components", std::move(components)},
-          {"cuts", std::move(cuts)},
-          {"stats", stats_json(t.decomposition)}};
+  json stop = {{"tau", t.tau},
+               {"intolerable", t.intolerable},
+               {"components", std::move(components)},
+               {"cuts", std::move(cuts)},
+               {"stats", stats_json(t.decomposition)}};
+  if (knob == ExploreKnob::MinStrength) stop["min_strength"] = t.min_strength;
+  return stop;
 }
 
 json params_json(const ExploreOptions& o, const ExploreData& d) {
@@ -207,6 +209,13 @@ json params_json(const ExploreOptions& o, const ExploreData& d) {
                  {"max_cuts", o.decompose.max_cuts}};
   // As in decompose's report: only a non-paper preset is named.
   if (o.preset != Preset::Paper) params["preset"] = to_string(o.preset);
+  if (d.knob == ExploreKnob::MinStrength) {
+    const PartCutOptions& p = o.decompose.parts;
+    params["min_strength"] = p.min_strength;
+    params["min_concavity"] = p.min_concavity;
+    params["min_length"] = p.min_length;
+    params["min_part_area"] = p.min_part_area;
+  }
   return params;
 }
 
@@ -216,7 +225,7 @@ json page_json(const Shape& shape, const ExploreData& data, const ExploreOptions
   json alphas = json::array();
   for (const ExploreAlpha& a : data.alphas) alphas.push_back(alpha_json(shape, frame, a));
   json taus = json::array();
-  for (const ExploreTau& t : data.taus) taus.push_back(tau_json(index, shape.grid, t));
+  for (const ExploreTau& t : data.taus) taus.push_back(tau_json(index, shape.grid, t, data.knob));
   json palette = json::array();
   for (std::size_t i = 0; i < palette_size(); ++i) palette.push_back(palette_colour(i));
   return {{"title", options.title},
@@ -229,6 +238,7 @@ json page_json(const Shape& shape, const ExploreData& data, const ExploreOptions
           {"features", features_json(data.hierarchy.features)},
           {"alphas", std::move(alphas)},
           {"simplified", simplified_json(data.simplified)},
+          {"knob", data.knob == ExploreKnob::Tau ? "tau" : "min_strength"},
           {"taus", std::move(taus)},
           {"initial_tau", data.initial_tau},
           {"palette", std::move(palette)}};
