@@ -38,6 +38,9 @@ if(ALPHADECOMP_SANITIZE)
   set(ALPHADECOMP_TEST_TIMEOUT 4800)
 endif()
 
+# ---------------------------------------------------------------- dependencies
+# Every dependency is found here, once; the targets below take their share
+# from these lists.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 find_package(CGAL REQUIRED)
@@ -47,11 +50,6 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_library(STB_LIBRARY stb REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
-
-# Warnings are errors for the project's own targets only.
-set(ALPHADECOMP_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wno-unused-parameter
-  # GCC 12 reports false -Wrestrict positives inside std::string (GCC bug 105329).
-  -Wno-restrict)
 
 # GLPK is loaded only when the exact solver first runs (src/select/glpk.cpp):
 # its headers are needed here, its library at run time, by this soname.
@@ -64,8 +62,105 @@ else()
   set(GLPK_SONAME libglpk.so)
 endif()
 
-file(GLOB_RECURSE LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-list(FILTER LIB_SOURCES EXCLUDE REGEX "/src/app/")
+# The core library's, all private to it.
+set(ALPHADECOMP_DEPS PkgConfig::POLYCLIPPING CGAL::CGAL Boost::boost nlohmann_json::nlohmann_json
+  ${STB_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS})
+# The same for the static archive the CLI links: stb and GMP are linked in
+# too where their archives exist (both are position-independent on Debian);
+# the shared GMP that CGAL names is then not needed, and --as-needed drops it.
+find_library(STB_STATIC_LIBRARY libstb.a)
+find_library(GMP_STATIC_LIBRARY libgmp.a)
+set(ALPHADECOMP_STATIC_DEPS ${ALPHADECOMP_DEPS})
+if(STB_STATIC_LIBRARY)
+  list(TRANSFORM ALPHADECOMP_STATIC_DEPS REPLACE "^${STB_LIBRARY}$" "${STB_STATIC_LIBRARY}")
+endif()
+if(GMP_STATIC_LIBRARY)
+  list(PREPEND ALPHADECOMP_STATIC_DEPS ${GMP_STATIC_LIBRARY})
+endif()
+# The tools' (pictures, pages, batch, explorer, eval), beside the core.
+set(ALPHADECOMP_TOOLS_DEPS nlohmann_json::nlohmann_json Threads::Threads)
+# The command line's, beside both libraries.
+set(ALPHADECOMP_CLI_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+
+# Warnings are errors for the project's own targets only.
+set(ALPHADECOMP_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wno-unused-parameter
+  # GCC 12 reports false -Wrestrict positives inside std::string (GCC bug 105329).
+  -Wno-restrict)
+
+# ---------------------------------------------------------------- sources
+# The core library, alphadecomp::alphadecomp: the paper's pipeline from the
+# input files to the written results, stage by stage (src/<stage>/; its
+# public headers in include/alphadecomp/, alphadecomp.hpp their umbrella).
+set(ALPHADECOMP_SOURCES
+  # errors, limits, normalisation, the integer grid, the minimum enclosing circle (Sec. 3)
+  src/geometry/errors.cpp src/geometry/limits.cpp src/geometry/geometry.cpp src/geometry/mec.cpp
+  src/geometry/normalize.cpp src/geometry/sweep.cpp
+  # helpers shared by the readers and writers; locating points in rings
+  src/io/io_detail.cpp src/io/ring_locator.cpp
+  # readers of polygon files (.poly, WKT, GeoJSON, shape-structure JSON) and load()
+  src/read/readers.cpp src/read/read_poly.cpp src/read/read_wkt.cpp src/read/read_json.cpp
+  # images: decoding them and tracing them into polygons (Sec. 6, input)
+  src/trace/image_read.cpp src/trace/image_netpbm.cpp src/trace/image_trace.cpp
+  # alpha-bridges and pockets from the exterior medial axis (Sec. 4.2)
+  src/medial/build.cpp src/medial/closed_forms.cpp src/medial/dispatch.cpp src/medial/interval_index.cpp
+  src/medial/proxy.cpp src/medial/query.cpp
+  # alpha-bridges by the alpha-convolution, the second engine (Sec. 4.2)
+  src/convolution/elements.cpp src/convolution/engine.cpp src/convolution/pocket.cpp
+  src/convolution/hole_root.cpp src/convolution/edge_grid.cpp src/convolution/edge_tree.cpp
+  src/convolution/check_bridges.cpp
+  # concavity, the pocket hierarchy, persistence across alpha (Sec. 4.1, 4.3)
+  src/concavity/features.cpp src/concavity/hierarchy.cpp
+  # candidate cuts, early rejection, cut sets and conflicts (Sec. 5.1, 5.2)
+  src/cuts/simplify.cpp src/cuts/cdt.cpp src/cuts/proper.cpp src/cuts/visibility.cpp src/cuts/angles.cpp
+  src/cuts/edge_index.cpp src/cuts/reject.cpp src/cuts/cut_sets.cpp src/cuts/repair.cpp
+  # selecting the cuts: the knapsack DP (Eqs. 4-5) and the exact 0/1 program (Sec. 5.3)
+  src/select/select.cpp src/select/dp.cpp src/select/exact.cpp src/select/glpk.cpp
+  # the natural preset's part cuts
+  src/parts/part_cuts.cpp
+  # decompose(), Steiner cuts, the split into components, the checker, presets (Sec. 5)
+  src/decompose/pipeline.cpp src/decompose/decompose.cpp src/decompose/steiner.cpp src/decompose/split.cpp
+  src/decompose/check.cpp src/decompose/parts.cpp src/decompose/preset.cpp
+  # approximate convex decomposition, the baseline (Sec. 6.1)
+  src/acd/acd.cpp src/acd/concavity.cpp src/acd/geodesic.cpp
+  # writers: .poly, WKT, GeoJSON (of polygons and of parts), the JSON reports, atomic outputs
+  src/write/writers.cpp src/write/parts_geojson.cpp src/write/report.cpp src/write/outputs.cpp)
+set(ALPHADECOMP_HEADERS acd.hpp alphadecomp.hpp bridges.hpp convolution.hpp cuts.hpp decompose.hpp errors.hpp
+  features.hpp geometry.hpp io.hpp limits.hpp part_cuts.hpp parts.hpp preset.hpp report.hpp trace.hpp types.hpp)
+
+# The tools, alphadecomp::tools: what is drawn, shown and run on top of the
+# core. Only draw.hpp and demo.hpp are public; the SVG canvas, the pages, the
+# batch runner, the explorer and eval keep their headers beside their code.
+set(ALPHADECOMP_TOOLS_SOURCES
+  # SVG pictures of each stage, HTML pages
+  src/render/svg.cpp src/render/draw.cpp src/render/html.cpp
+  # the built-in sample shapes
+  src/demo/demo_shapes.cpp
+  # many shapes in parallel: JSONL, CSV, galleries
+  src/batch/batch.cpp
+  # the interactive explorer page
+  src/explore/data.cpp src/explore/page.cpp src/explore/page_template.cpp
+  # scoring against human decompositions (gt_eval's definitions)
+  src/eval/dataset.cpp src/eval/metrics.cpp src/eval/report.cpp src/eval/gallery.cpp)
+set(ALPHADECOMP_TOOLS_HEADERS demo.hpp draw.hpp)
+
+# The command line (thin: options, then one library call).
+set(ALPHADECOMP_CLI_SOURCES src/app/main.cpp src/app/common.cpp src/app/acd_options.cpp src/app/cmd_info.cpp
+  src/app/cmd_trace.cpp src/app/cmd_bridges.cpp src/app/cmd_features.cpp src/app/cmd_decompose.cpp
+  src/app/cmd_demo.cpp src/app/cmd_batch.cpp src/app/cmd_explore.cpp src/app/cmd_eval.cpp)
+
+# A source or public header on disk that no list above names is an error
+# here rather than a link error or a header missing from the installed package.
+file(GLOB_RECURSE _unlisted RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+list(REMOVE_ITEM _unlisted ${ALPHADECOMP_SOURCES} ${ALPHADECOMP_TOOLS_SOURCES} ${ALPHADECOMP_CLI_SOURCES})
+file(GLOB _unlisted_headers RELATIVE ${PROJECT_SOURCE_DIR}/include/alphadecomp CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/include/alphadecomp/*)
+list(REMOVE_ITEM _unlisted_headers ${ALPHADECOMP_HEADERS} ${ALPHADECOMP_TOOLS_HEADERS})
+list(TRANSFORM _unlisted_headers PREPEND include/alphadecomp/)
+list(APPEND _unlisted ${_unlisted_headers})
+if(_unlisted)
+  list(JOIN _unlisted " " _unlisted)
+  message(FATAL_ERROR "Not in any source or header list of CMakeLists.txt: ${_unlisted}")
+endif()
 
 # include/alphadecomp/version.hpp, from the project's version above.
 set(ALPHADECOMP_GENERATED_INCLUDE ${PROJECT_BINARY_DIR}/include)
@@ -79,60 +174,68 @@ add_custom_command(OUTPUT ${EXPLORE_PAGE_CPP}
           -DSYMBOL=explore_page_html -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   DEPENDS ${PROJECT_SOURCE_DIR}/src/explore/page.html ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding src/explore/page.html")
-list(APPEND LIB_SOURCES ${EXPLORE_PAGE_CPP})
-set(ALPHADECOMP_DEPS PkgConfig::POLYCLIPPING CGAL::CGAL Boost::boost nlohmann_json::nlohmann_json
-  ${STB_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS})
-# Compiled once, linked twice: into the library that is installed (shared
-# by default) and into a static archive for the CLI, which so starts
-# without the dynamic loader resolving the library's symbols at every run.
-add_library(alphadecomp_objects OBJECT ${LIB_SOURCES})
-set_target_properties(alphadecomp_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(alphadecomp_objects PUBLIC ${PROJECT_SOURCE_DIR}/include ${ALPHADECOMP_GENERATED_INCLUDE}
-  PRIVATE ${PROJECT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR})
-target_compile_options(alphadecomp_objects PRIVATE ${ALPHADECOMP_WARNINGS})
-target_compile_definitions(alphadecomp_objects PRIVATE ALPHADECOMP_GLPK_SONAME="${GLPK_SONAME}")
-target_link_libraries(alphadecomp_objects PRIVATE ${ALPHADECOMP_DEPS})
+list(APPEND ALPHADECOMP_TOOLS_SOURCES ${EXPLORE_PAGE_CPP})
 
-add_library(alphadecomp $<TARGET_OBJECTS:alphadecomp_objects>)
-add_library(alphadecomp::alphadecomp ALIAS alphadecomp)
-set_target_properties(alphadecomp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-  POSITION_INDEPENDENT_CODE ON)
-target_include_directories(alphadecomp PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${ALPHADECOMP_GENERATED_INCLUDE}>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(alphadecomp PRIVATE ${ALPHADECOMP_DEPS})
+# ---------------------------------------------------------------- libraries
+# How the project's own library code is compiled: the public headers, the
+# private ones in src/, and the given dependencies.
+function(alphadecomp_compile target deps)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${ALPHADECOMP_GENERATED_INCLUDE}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${PROJECT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR})
+  target_compile_definitions(${target} PRIVATE ALPHADECOMP_GLPK_SONAME="${GLPK_SONAME}")
+  target_link_libraries(${target} PRIVATE ${deps})
+endfunction()
 
+# Each library is compiled once and linked twice: into the library that is
+# installed (shared by default) and, with BUILD_SHARED_LIBS, into a static
+# archive `name`_static for the CLI, which so starts without the dynamic
+# loader resolving the libraries' symbols at every run. `uses` is the other
+# library this one links publicly ("" for none).
+function(alphadecomp_library name export_name sources deps static_deps uses)
+  add_library(${name}_objects OBJECT ${sources})
+  set_target_properties(${name}_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(${name}_objects PRIVATE ${ALPHADECOMP_WARNINGS})
+  alphadecomp_compile(${name}_objects "${deps}")
+
+  add_library(${name} $<TARGET_OBJECTS:${name}_objects>)
+  add_library(alphadecomp::${export_name} ALIAS ${name})
+  set_target_properties(${name} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+    POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${export_name})
+  alphadecomp_compile(${name} "${deps}")
+  target_link_libraries(${name} PUBLIC ${uses})
+
+  if(BUILD_SHARED_LIBS)
+    add_library(${name}_static STATIC $<TARGET_OBJECTS:${name}_objects>)
+    alphadecomp_compile(${name}_static "${static_deps}")
+    if(uses)
+      target_link_libraries(${name}_static PUBLIC ${uses}_static)
+    endif()
+  endif()
+endfunction()
+
+include(GNUInstallDirs)
+alphadecomp_library(alphadecomp alphadecomp "${ALPHADECOMP_SOURCES}" "${ALPHADECOMP_DEPS}"
+  "${ALPHADECOMP_STATIC_DEPS}" "")
+alphadecomp_library(alphadecomp_tools tools "${ALPHADECOMP_TOOLS_SOURCES}" "${ALPHADECOMP_TOOLS_DEPS}"
+  "${ALPHADECOMP_TOOLS_DEPS}" alphadecomp)
+# Installed beside the core, the tools find it there.
+set_target_properties(alphadecomp_tools PROPERTIES INSTALL_RPATH "$ORIGIN")
 if(BUILD_SHARED_LIBS)
-  add_library(alphadecomp_static STATIC $<TARGET_OBJECTS:alphadecomp_objects>)
-  target_include_directories(alphadecomp_static PUBLIC ${PROJECT_SOURCE_DIR}/include ${ALPHADECOMP_GENERATED_INCLUDE})
-  # stb and GMP are linked in too where their archives exist (both are
-  # position-independent on Debian); the shared GMP that CGAL names is then
-  # not needed, and --as-needed drops it.
-  find_library(STB_STATIC_LIBRARY libstb.a)
-  find_library(GMP_STATIC_LIBRARY libgmp.a)
-  set(ALPHADECOMP_STATIC_DEPS ${ALPHADECOMP_DEPS})
-  if(STB_STATIC_LIBRARY)
-    list(TRANSFORM ALPHADECOMP_STATIC_DEPS REPLACE "^${STB_LIBRARY}$" "${STB_STATIC_LIBRARY}")
-  endif()
-  if(GMP_STATIC_LIBRARY)
-    list(PREPEND ALPHADECOMP_STATIC_DEPS ${GMP_STATIC_LIBRARY})
-  endif()
-  target_link_libraries(alphadecomp_static PRIVATE ${ALPHADECOMP_STATIC_DEPS})
-  set(ALPHADECOMP_CLI_LIBRARY alphadecomp_static)
+  set(ALPHADECOMP_CLI_LIBRARIES alphadecomp_tools_static alphadecomp_static)
 else()
-  set(ALPHADECOMP_CLI_LIBRARY alphadecomp)
+  set(ALPHADECOMP_CLI_LIBRARIES alphadecomp_tools alphadecomp)
 endif()
 
-file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
-add_executable(alphadecomp_cli ${APP_SOURCES})
+add_executable(alphadecomp_cli ${ALPHADECOMP_CLI_SOURCES})
 set_target_properties(alphadecomp_cli PROPERTIES OUTPUT_NAME alphadecomp)
 target_compile_options(alphadecomp_cli PRIVATE ${ALPHADECOMP_WARNINGS})
 target_include_directories(alphadecomp_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # --as-needed: only the shared libraries the program calls are loaded.
 target_link_options(alphadecomp_cli PRIVATE -Wl,--as-needed)
-target_link_libraries(alphadecomp_cli PRIVATE ${ALPHADECOMP_CLI_LIBRARY} CLI11::CLI11 nlohmann_json::nlohmann_json
-  Threads::Threads)
+target_link_libraries(alphadecomp_cli PRIVATE ${ALPHADECOMP_CLI_LIBRARIES} ${ALPHADECOMP_CLI_DEPS})
 
 # Real data lives beside the repository; tests and benchmarks skip without it.
 set(ALPHADECOMP_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Shared real data")
@@ -156,7 +259,7 @@ if(ALPHADECOMP_TESTS)
       ALPHADECOMP_DATA_DIR="${ALPHADECOMP_DATA_DIR}"
       ALPHADECOMP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
       ALPHADECOMP_CLI="$<TARGET_FILE:alphadecomp_cli>")
-    target_link_libraries(${name} PRIVATE alphadecomp GTest::gtest_main nlohmann_json::nlohmann_json)
+    target_link_libraries(${name} PRIVATE alphadecomp_tools alphadecomp GTest::gtest_main nlohmann_json::nlohmann_json)
     # Only the command-line tests need the CLI built first.
     if(name MATCHES "^cli_")
       add_dependencies(${name} alphadecomp_cli)
@@ -189,19 +292,21 @@ if(ALPHADECOMP_BENCH)
 endif()
 
 # ---------------------------------------------------------------- install
-include(GNUInstallDirs)
 if(SKBUILD)
   # bin/ of the wheel's data: pip puts the CLI beside the interpreter (venv/bin, ~/.local/bin).
   install(TARGETS alphadecomp_cli RUNTIME DESTINATION bin)
 else()
 include(CMakePackageConfigHelpers)
-install(TARGETS alphadecomp EXPORT alphadecompTargets
+# Both libraries in one export set: alphadecomp::alphadecomp (the pipeline,
+# alphadecomp.hpp) and alphadecomp::tools (draw.hpp, demo.hpp), which links it.
+install(TARGETS alphadecomp alphadecomp_tools EXPORT alphadecompTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS alphadecomp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/alphadecomp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${ALPHADECOMP_GENERATED_INCLUDE}/alphadecomp/version.hpp
+list(TRANSFORM ALPHADECOMP_HEADERS PREPEND include/alphadecomp/ OUTPUT_VARIABLE _core_headers)
+list(TRANSFORM ALPHADECOMP_TOOLS_HEADERS PREPEND include/alphadecomp/ OUTPUT_VARIABLE _tools_headers)
+install(FILES ${_core_headers} ${ALPHADECOMP_GENERATED_INCLUDE}/alphadecomp/version.hpp ${_tools_headers}
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/alphadecomp)
 install(EXPORT alphadecompTargets NAMESPACE alphadecomp::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/alphadecomp)
@@ -235,12 +340,9 @@ if(ALPHADECOMP_FUZZ)
     message(FATAL_ERROR "ALPHADECOMP_FUZZ needs clang++ (-fsanitize=fuzzer); configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   set(FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
-  add_library(alphadecomp_fuzzlib STATIC ${LIB_SOURCES})
-  target_include_directories(alphadecomp_fuzzlib PUBLIC ${PROJECT_SOURCE_DIR}/include ${ALPHADECOMP_GENERATED_INCLUDE}
-    PRIVATE ${PROJECT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR})
+  add_library(alphadecomp_fuzzlib STATIC ${ALPHADECOMP_SOURCES})
+  alphadecomp_compile(alphadecomp_fuzzlib "${ALPHADECOMP_DEPS}")
   target_compile_options(alphadecomp_fuzzlib PRIVATE ${FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
-  target_compile_definitions(alphadecomp_fuzzlib PRIVATE ALPHADECOMP_GLPK_SONAME="${GLPK_SONAME}")
-  target_link_libraries(alphadecomp_fuzzlib PUBLIC ${ALPHADECOMP_DEPS})
   file(GLOB FUZZ_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/*.cpp)
   foreach(src ${FUZZ_SOURCES})
     get_filename_component(name ${src} NAME_WE)

@@ -1,5 +1,6 @@
 # Run by ctest: install the project into a scratch prefix, then configure,
-# build and run examples/cpp against that prefix only.
+# build and run examples/cpp (both targets of the package) against that prefix only.
+cmake_minimum_required(VERSION 3.20)
 set(prefix ${BINARY_DIR}/install-test/prefix)
 set(consumer ${BINARY_DIR}/install-test/consumer)
 file(REMOVE_RECURSE ${BINARY_DIR}/install-test)
@@ -29,6 +30,31 @@ if(NOT out MATCHES "elbow: 2 components")
   message(FATAL_ERROR "unexpected output from the example:\n${out}")
 endif()
 message(STATUS "${out}")
+execute_process(COMMAND ${consumer}/draw_example OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+if(rc OR NOT out MATCHES "^<svg")
+  message(FATAL_ERROR "the drawing example failed (${rc}):\n${out}")
+endif()
+message(STATUS "alphadecomp::tools: draw_example wrote an SVG")
+# The core's installed headers name none of the tools' headers, and the
+# tools' private headers (the SVG canvas, pages, batch, explorer, eval) are
+# not installed at all.
+set(tools_headers draw.hpp demo.hpp)
+file(GLOB installed RELATIVE ${prefix}/include/alphadecomp ${prefix}/include/alphadecomp/*)
+foreach(h svg.hpp html.hpp batch.hpp explore.hpp eval.hpp)
+  if(h IN_LIST installed)
+    message(FATAL_ERROR "include/alphadecomp/${h} is installed; it is private to alphadecomp::tools")
+  endif()
+endforeach()
+foreach(h ${installed})
+  if(NOT h IN_LIST tools_headers)
+    file(STRINGS ${prefix}/include/alphadecomp/${h} includes REGEX "#include")
+    foreach(t ${tools_headers})
+      if(includes MATCHES "alphadecomp/${t}")
+        message(FATAL_ERROR "the core header ${h} includes the tools' ${t}")
+      endif()
+    endforeach()
+  endif()
+endforeach()
 # The installed CLI has the library linked in and loads GLPK by itself for
 # the exact solver.
 execute_process(COMMAND ${prefix}/bin/alphadecomp decompose ${SOURCE_DIR}/tests/data/two_chains.poly --solver exact

@@ -1,4 +1,4 @@
-# The Python module `alphadecomp` (pybind11), built against the library target.
+# The Python module `alphadecomp` (pybind11), built against both library targets.
 # Debian's interpreter is preferred over whatever python3 comes first on PATH
 # (pyenv shims, virtualenvs), because python3-numpy, python3-pytest and
 # python3-matplotlib are installed for it; override with -DPython_EXECUTABLE.
@@ -27,7 +27,7 @@ set_target_properties(alphadecomp_py PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 target_compile_options(alphadecomp_py PRIVATE ${ALPHADECOMP_WARNINGS})
-target_link_libraries(alphadecomp_py PRIVATE alphadecomp nlohmann_json::nlohmann_json)
+target_link_libraries(alphadecomp_py PRIVATE alphadecomp_tools alphadecomp nlohmann_json::nlohmann_json)
 
 file(GLOB _py_package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/alphadecomp/*)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/alphadecomp)

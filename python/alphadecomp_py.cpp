@@ -26,9 +26,9 @@
 
 #include "alphadecomp/alphadecomp.hpp"
 #include "alphadecomp/demo.hpp"
+#include "alphadecomp/draw.hpp"
 #include "alphadecomp/limits.hpp"
 #include "alphadecomp/parts.hpp"
-#include "alphadecomp/svg.hpp"
 #include "alphadecomp/trace.hpp"
 #include "alphadecomp/version.hpp"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "alphadecomp/eval.hpp"
+#include "eval/eval.hpp"
 #include "test_util.hpp"
 
 using namespace alphadecomp;

@@ -10,7 +10,7 @@
 
 #include "alphadecomp/alphadecomp.hpp"
 #include "alphadecomp/demo.hpp"
-#include "alphadecomp/explore.hpp"
+#include "explore/explore.hpp"
 #include "explore/page_template.hpp"
 #include "test_util.hpp"
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "alphadecomp/batch.hpp"
-#include "alphadecomp/html.hpp"
+#include "batch/batch.hpp"
+#include "render/html.hpp"
 
 using namespace alphadecomp;
 

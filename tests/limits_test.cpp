@@ -12,9 +12,9 @@
 #include <thread>
 
 #include "alphadecomp/alphadecomp.hpp"
-#include "alphadecomp/explore.hpp"
 #include "alphadecomp/limits.hpp"
 #include "alphadecomp/trace.hpp"
+#include "explore/explore.hpp"
 #include "test_util.hpp"
 
 namespace alphadecomp {

@@ -5,9 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "alphadecomp/draw.hpp"
 #include "alphadecomp/errors.hpp"
-#include "alphadecomp/html.hpp"
-#include "alphadecomp/svg.hpp"
+#include "render/html.hpp"
+#include "render/svg.hpp"
 
 namespace alphadecomp {
 namespace {

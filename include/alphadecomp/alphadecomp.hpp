@@ -9,7 +9,6 @@
 #include "alphadecomp/acd.hpp"
 #include "alphadecomp/bridges.hpp"
 #include "alphadecomp/decompose.hpp"
-#include "alphadecomp/draw.hpp"
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/features.hpp"
 #include "alphadecomp/geometry.hpp"

@@ -1,4 +1,4 @@
-// Built-in sample shapes, made by code so that demos and tests need no data files.
+// Built-in sample shapes (alphadecomp::tools), made by code so that demos and tests need no data files.
 #pragma once
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 // Pictures of each stage, in the style of the paper's figures. Pure: each
-// returns an <svg> element as text.
+// returns an <svg> element as text. Part of alphadecomp::tools.
 #pragma once
 #include <string>
 #include <vector>
@@ -10,6 +10,9 @@
 #include "alphadecomp/report.hpp"
 
 namespace alphadecomp {
+
+// A quick single picture of a polygon: light fill, dark outline, holes visible.
+std::string polygon_svg(const Polygon& p, double width_px = 480, const std::string& title = "");
 
 // Figs. 4-5: the polygon, the alpha-convolution curve, the empty alpha-circles
 // and the bridges.

@@ -13,10 +13,10 @@
 #include <iostream>
 #include <optional>
 
-#include "alphadecomp/batch.hpp"
-#include "alphadecomp/explore.hpp"
 #include "app/acd_options.hpp"
 #include "app/cli.hpp"
+#include "batch/batch.hpp"
+#include "explore/explore.hpp"
 
 namespace alphadecomp::cli {
 namespace {

@@ -1,4 +1,5 @@
 #include "alphadecomp/alphadecomp.hpp"
+#include "alphadecomp/draw.hpp"
 #include "app/acd_options.hpp"
 #include "app/cli.hpp"
 

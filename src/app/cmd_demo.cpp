@@ -3,9 +3,9 @@
 
 #include "alphadecomp/alphadecomp.hpp"
 #include "alphadecomp/demo.hpp"
-#include "alphadecomp/html.hpp"
-#include "alphadecomp/svg.hpp"
+#include "alphadecomp/draw.hpp"
 #include "app/cli.hpp"
+#include "render/html.hpp"
 
 namespace alphadecomp::cli {
 

@@ -5,9 +5,9 @@
 #include <iostream>
 #include <limits>
 
-#include "alphadecomp/eval.hpp"
 #include "app/acd_options.hpp"
 #include "app/cli.hpp"
+#include "eval/eval.hpp"
 
 namespace alphadecomp::cli {
 

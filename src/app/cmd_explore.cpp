@@ -1,9 +1,9 @@
 #include <filesystem>
 
-#include "alphadecomp/explore.hpp"
 #include "alphadecomp/limits.hpp"
 #include "app/acd_options.hpp"
 #include "app/cli.hpp"
+#include "explore/explore.hpp"
 
 namespace alphadecomp::cli {
 

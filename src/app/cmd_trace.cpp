@@ -1,7 +1,7 @@
 #include <filesystem>
 
+#include "alphadecomp/draw.hpp"
 #include "alphadecomp/errors.hpp"
-#include "alphadecomp/svg.hpp"
 #include "alphadecomp/trace.hpp"
 #include "app/cli.hpp"
 

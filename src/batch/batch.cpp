@@ -3,7 +3,7 @@
 // threads share nothing but the queue; results are handed back in input
 // order, so that the JSONL, the CSV and the gallery are byte-identical for
 // any number of jobs.
-#include "alphadecomp/batch.hpp"
+#include "batch/batch.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -17,10 +17,11 @@
 #include <sstream>
 #include <thread>
 
-#include "alphadecomp/html.hpp"
+#include "alphadecomp/draw.hpp"
 #include "alphadecomp/limits.hpp"
 #include "alphadecomp/parts.hpp"
 #include "io/io_detail.hpp"
+#include "render/html.hpp"
 
 namespace alphadecomp {
 namespace fs = std::filesystem;

@@ -6,10 +6,10 @@
 #include <string>
 
 #include "alphadecomp/demo.hpp"
+#include "alphadecomp/draw.hpp"
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/geometry.hpp"
-#include "alphadecomp/html.hpp"
-#include "alphadecomp/svg.hpp"
+#include "render/html.hpp"
 
 namespace alphadecomp {
 

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <thread>
 
-#include "alphadecomp/eval.hpp"
+#include "eval/eval.hpp"
 #include "io/io_detail.hpp"
 
 namespace alphadecomp {

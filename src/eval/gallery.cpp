@@ -9,10 +9,11 @@
 #include <map>
 #include <set>
 
-#include "alphadecomp/eval.hpp"
-#include "alphadecomp/html.hpp"
-#include "alphadecomp/svg.hpp"
+#include "alphadecomp/draw.hpp"
+#include "eval/eval.hpp"
 #include "io/io_detail.hpp"
+#include "render/html.hpp"
+#include "render/svg.hpp"
 
 namespace alphadecomp {
 namespace {

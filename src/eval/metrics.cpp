@@ -8,7 +8,7 @@
 #include <map>
 #include <numeric>
 
-#include "alphadecomp/eval.hpp"
+#include "eval/eval.hpp"
 
 namespace alphadecomp {
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "alphadecomp/eval.hpp"
+#include "eval/eval.hpp"
 
 namespace alphadecomp {
 namespace {

@@ -5,8 +5,8 @@
 #include <functional>
 
 #include "alphadecomp/errors.hpp"
-#include "alphadecomp/explore.hpp"
 #include "alphadecomp/limits.hpp"
+#include "explore/explore.hpp"
 
 namespace alphadecomp {
 namespace {

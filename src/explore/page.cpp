@@ -6,10 +6,10 @@
 #include <utility>
 
 #include "alphadecomp/errors.hpp"
-#include "alphadecomp/explore.hpp"
-#include "alphadecomp/html.hpp"
-#include "alphadecomp/svg.hpp"
+#include "explore/explore.hpp"
 #include "explore/page_template.hpp"
+#include "render/html.hpp"
+#include "render/svg.hpp"
 
 namespace alphadecomp {
 namespace {

@@ -1,4 +1,4 @@
-// Helpers shared by the readers and writers in src/io (not installed).
+// Helpers shared by the readers and writers in src/read and src/write (not installed).
 #pragma once
 #include <cstddef>
 #include <cstdint>

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "alphadecomp/svg.hpp"
+#include "render/svg.hpp"
 
 namespace alphadecomp {
 namespace {

@@ -1,8 +1,8 @@
-#include "alphadecomp/html.hpp"
+#include "render/html.hpp"
 
 #include <cstddef>
 
-#include "alphadecomp/svg.hpp"
+#include "render/svg.hpp"
 
 namespace alphadecomp {
 

@@ -1,4 +1,4 @@
-#include "alphadecomp/svg.hpp"
+#include "render/svg.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "alphadecomp/draw.hpp"
 #include "alphadecomp/errors.hpp"
 
 namespace alphadecomp {

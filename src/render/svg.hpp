@@ -130,7 +130,4 @@ class SvgCanvas {
 // Escapes &, <, >, " and ' for XML text and attribute values.
 std::string xml_escape(const std::string& s);
 
-// A quick single picture of a polygon: light fill, dark outline, holes visible.
-std::string polygon_svg(const Polygon& p, double width_px = 480, const std::string& title = "");
-
 }  // namespace alphadecomp

@@ -1,5 +1,5 @@
 // P1 (ASCII bitmap), P2 (ASCII greymap) and P4 (packed bitmap).
-#include "io/image_netpbm.hpp"
+#include "trace/image_netpbm.hpp"
 
 #include <cctype>
 #include <limits>

@@ -13,8 +13,8 @@
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/limits.hpp"
 #include "alphadecomp/trace.hpp"
-#include "io/image_netpbm.hpp"
 #include "io/io_detail.hpp"
+#include "trace/image_netpbm.hpp"
 
 namespace alphadecomp {
 namespace {

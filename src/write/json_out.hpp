@@ -1,6 +1,6 @@
 // Private: JSON text written as it goes, the same bytes as nlohmann::json's
 // dump(indent) of the same document (whose objects keep their keys sorted),
-// without building the document first. The reports of src/io/report.cpp
+// without building the document first. The reports of src/write/report.cpp
 // hold thousands of coordinates; building them as nlohmann values cost more
 // than the decomposition's own bridges and cuts.
 #pragma once

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <functional>
 
-#include "io/json_out.hpp"
+#include "write/json_out.hpp"
 
 namespace alphadecomp {
 namespace {
