@@ -6,9 +6,9 @@
 #include <limits>
 
 #include "alphadecomp/errors.hpp"
-#include "alphadecomp/explore.hpp"
 #include "alphadecomp/limits.hpp"
 #include "alphadecomp/part_cuts.hpp"
+#include "explore/explore.hpp"
 
 namespace alphadecomp {
 namespace {
