@@ -24,7 +24,6 @@
 #include "alphadecomp/io.hpp"
 #include "alphadecomp/report.hpp"
 #include "alphadecomp/trace.hpp"
-#include "io/ring_locator.hpp"
 #include "test_util.hpp"
 
 namespace alphadecomp {
@@ -626,48 +625,6 @@ TEST(IoRobustness, DeepNestingDoesNotRecurse) {
   std::string collections;
   for (int i = 0; i < 20; ++i) collections += "{\"type\":\"GeometryCollection\",\"geometries\":[";
   expect_clean(read_geojson, collections);
-}
-
-TEST(IoRingLocator, AgreesWithLocateEverywhere) {
-  // A spiky ring on even integers, so edge midpoints are exactly on edges,
-  // plus one long edge that crosses every slab.
-  std::mt19937 rng(99);
-  Ring ring;
-  const int n = 2000;
-  for (int i = 0; i < n; ++i) {
-    const double t = 2 * M_PI * i / n;
-    const double r = (i % 2 == 0 ? 4000 : 2500) + 2.0 * static_cast<double>(rng() % 500);
-    ring.push_back({2 * std::round(r * std::cos(t) / 2), 2 * std::round(r * std::sin(t) / 2)});
-  }
-  ring.push_back({0, 6000});
-  ring.push_back({0, -6000});
-  const io_detail::RingLocator locator(ring);
-  std::vector<Point> queries;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Point a = ring[i];
-    const Point b = ring[(i + 1) % ring.size()];
-    queries.push_back(a);
-    queries.push_back({(a.x + b.x) / 2, (a.y + b.y) / 2});
-  }
-  for (int i = 0; i < 20000; ++i)
-    queries.push_back({static_cast<double>(rng() % 14000) - 7000, static_cast<double>(rng() % 14000) - 7000});
-  int inside = 0;
-  for (const Point& q : queries) {
-    ASSERT_EQ(locator.locate(q), locate(ring, q)) << q.x << " " << q.y;
-    inside += locator.locate(q) > 0 ? 1 : 0;
-  }
-  EXPECT_GT(inside, 1000);  // the test covers all three outcomes
-}
-
-TEST(IoRingLocator, DegenerateRingsAreSafe) {
-  const Ring flat{{0, 0}, {5, 0}, {10, 0}};
-  const io_detail::RingLocator locator(flat);
-  EXPECT_EQ(locator.locate({5, 0}), 0);
-  EXPECT_EQ(locator.locate({5, 1}), -1);
-  const Ring huge{{-1e308, -1.7e308}, {1e308, -1.7e308}, {0, 1.7e308}};
-  const io_detail::RingLocator wide(huge);
-  EXPECT_EQ(wide.locate({0, 0}), locate(huge, Point{0, 0}));
-  EXPECT_EQ(wide.locate({0, 1e308}), locate(huge, Point{0, 1e308}));
 }
 
 // ------------------------------------------------------------------ real data

@@ -17,7 +17,7 @@
 
 #include "alphadecomp/cuts.hpp"
 #include "cuts/internal.hpp"
-#include "decompose/split_exact.hpp"
+#include "geometry/exact.hpp"
 #include "decompose/steiner.hpp"
 #include "select/model.hpp"
 
@@ -27,7 +27,7 @@ using namespace alphadecomp::detail;
 
 namespace steiner {
 namespace {
-namespace sx = split_detail;
+namespace sx = exact;
 
 struct EdgeAt {
   int boundary;
@@ -89,9 +89,9 @@ bool clear_of(const IPoint& v, const IPoint& q, const std::vector<Segment>& obst
     const IPoint s = (a == v || b == v) ? v : q;
     const IPoint u = s == v ? q : v;
     const IPoint w = s == a ? b : a;
-    if (sx::orient(s, u, w) == 0 && dot(u - s, w - s) > 0) return false;
+    if (sx::same_ray(s, u, w)) return false;
     // Sharing one end, they can still meet at the other end's segment.
-    if (sx::on_closed_segment(s, w, u) || sx::on_closed_segment(s, u, w)) return false;
+    if (sx::on_segment(s, w, u) || sx::on_segment(s, u, w)) return false;
   }
   return true;
 }

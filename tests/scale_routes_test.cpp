@@ -66,7 +66,7 @@ std::vector<detail::Segment> obstacles(const Shape& s, const detail::ProperDiago
     const detail::Segment seg(detail::grid_vertex(s, a), detail::grid_vertex(s, b));
     const bool crosses = std::any_of(out.begin(), out.end(), [&](const detail::Segment& o) {
       const bool shared = o.first == seg.first || o.first == seg.second || o.second == seg.first || o.second == seg.second;
-      return !shared && split_detail::segments_meet(seg.first, seg.second, o.first, o.second);
+      return !shared && exact::segments_meet(seg.first, seg.second, o.first, o.second);
     });
     if (!crosses) out.push_back(seg);
   }

@@ -1,5 +1,6 @@
 // The umbrella header: the whole pipeline behind a few free functions, with
-// one Options struct that holds the paper's parameters and their defaults.
+// one Options struct (options.hpp) that holds the paper's parameters and
+// their defaults.
 //
 //   auto shapes = alphadecomp::load("octopus-1.gif");
 //   auto shape  = alphadecomp::normalize(shapes.front());
@@ -14,6 +15,7 @@
 #include "alphadecomp/features.hpp"
 #include "alphadecomp/geometry.hpp"
 #include "alphadecomp/io.hpp"
+#include "alphadecomp/options.hpp"
 #include "alphadecomp/parts.hpp"
 #include "alphadecomp/preset.hpp"
 #include "alphadecomp/report.hpp"
@@ -21,20 +23,6 @@
 #include "alphadecomp/version.hpp"
 
 namespace alphadecomp {
-
-// Alpha: the paper's alpha-decomposition. Acd: its baseline, approximate
-// convex decomposition (acd.hpp); no features, only `acd` is used.
-enum class Method { Alpha, Acd };
-
-struct Options {
-  FeatureOptions features;    // the alpha samples and the bridge engine
-  DecomposeOptions decompose; // tau, the solver and the knapsack capacity
-  Method method = Method::Alpha;
-  AcdOptions acd;             // tau, measure and weights of --method acd
-  // The preset these values started from (preset.hpp). Reports name it when
-  // it is not Paper; the values above are what the pipeline uses.
-  Preset preset = Preset::Paper;
-};
 
 struct Result {
   FeatureSet features;

@@ -10,11 +10,10 @@
 #include "acd/internal.hpp"
 #include "alphadecomp/acd.hpp"
 #include "alphadecomp/errors.hpp"
+#include "geometry/exact.hpp"
 
 namespace alphadecomp {
 namespace {
-
-__extension__ typedef __int128 Wide;
 
 struct Vertex {
   IPoint g;
@@ -23,35 +22,23 @@ struct Vertex {
 
 using IdRing = std::vector<int>;
 
-Wide cross(IPoint o, IPoint a, IPoint b) {
-  return static_cast<Wide>(a.x - o.x) * (b.y - o.y) - static_cast<Wide>(a.y - o.y) * (b.x - o.x);
-}
-Wide cross_dir(IPoint a, IPoint b) { return static_cast<Wide>(a.x) * b.y - static_cast<Wide>(a.y) * b.x; }
-Wide dot(IPoint o, IPoint a, IPoint b) {
-  return static_cast<Wide>(a.x - o.x) * (b.x - o.x) + static_cast<Wide>(a.y - o.y) * (b.y - o.y);
-}
-int sign(Wide w) { return (w > 0) - (w < 0); }
-IPoint minus(IPoint a, IPoint b) { return {a.x - b.x, a.y - b.y}; }
+using exact::cross;
+using exact::operator-;
+using exact::on_open_segment;
 
 // The direction t - v points strictly into the interior angle at v, which
 // runs counter-clockwise from the edge to `next` to the edge to `prev`.
 bool in_wedge(IPoint prev, IPoint v, IPoint next, IPoint t) {
-  const IPoint a = minus(next, v), b = minus(prev, v), d = minus(t, v);
-  if (cross_dir(a, b) > 0) return cross_dir(a, d) > 0 && cross_dir(d, b) > 0;
-  return !(cross_dir(b, d) >= 0 && cross_dir(d, a) >= 0);
-}
-
-bool on_open_segment(IPoint a, IPoint b, IPoint q) {
-  return cross(a, b, q) == 0 && dot(a, b, q) > 0 && dot(b, a, q) > 0;
+  const exact::Vec a = next - v, b = prev - v, d = t - v;
+  if (cross(a, b) > 0) return cross(a, d) > 0 && cross(d, b) > 0;
+  return !(cross(b, d) >= 0 && cross(d, a) >= 0);
 }
 
 // Whether the edge (a, b) meets the segment (s, t) anywhere but at a shared end.
 bool blocks(IPoint s, IPoint t, IPoint a, IPoint b) {
   if (on_open_segment(s, t, a) || on_open_segment(s, t, b)) return true;
   if (on_open_segment(a, b, s) || on_open_segment(a, b, t)) return true;
-  const int o1 = sign(cross(s, t, a)), o2 = sign(cross(s, t, b));
-  const int o3 = sign(cross(a, b, s)), o4 = sign(cross(a, b, t));
-  return o1 * o2 < 0 && o3 * o4 < 0;
+  return exact::segments_cross(s, t, a, b);
 }
 
 class Acd {
@@ -215,7 +202,7 @@ class Acd {
     return false;
   }
 
-  bool reflex(const IdRing& r, std::size_t i) const { return cross(at(r, prev(r, i)), at(r, i), at(r, next(r, i))) < 0; }
+  bool reflex(const IdRing& r, std::size_t i) const { return exact::orient(at(r, prev(r, i)), at(r, i), at(r, next(r, i))) < 0; }
 
   // Cuts the ring at its most concave notch into a and b; false when the ring
   // is within tau (or, exceptionally, no notch above tau has a diagonal).
@@ -245,8 +232,8 @@ class Acd {
     for (std::size_t j = 0; j < r.size(); ++j) {
       const IPoint t = at(r, j);
       if (t == v || j == prev(r, i) || j == next(r, i)) continue;
-      const IPoint d = minus(t, v);
-      const bool cone = cross_dir(minus(n, v), d) >= 0 && cross_dir(d, minus(p, v)) >= 0;
+      const exact::Vec d = t - v;
+      const bool cone = cross(n - v, d) >= 0 && cross(d, p - v) >= 0;
       (cone ? in_cone : others).push_back({score(conc[j], conc[i], length(v, t)), j});
     }
     for (auto* list : {&in_cone, &others}) {

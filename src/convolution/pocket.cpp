@@ -1,12 +1,10 @@
 #include "convolution/pocket.hpp"
 
+#include "geometry/exact.hpp"
+
 namespace alphadecomp::conv {
 
 namespace {
-bool ray_crosses(Point p, Point q, Point probe) {
-  if ((p.y > probe.y) == (q.y > probe.y)) return false;
-  return probe.x < p.x + (probe.y - p.y) * (q.x - p.x) / (q.y - p.y);
-}
 
 // Calls f(p, q) for each edge of the loop a, v[first..last], b, a.
 template <typename F>
@@ -27,11 +25,11 @@ LoopSums::LoopSums(const std::vector<Point>& v, Point probe) : v_(v), probe_(pro
     const Point p = v[m];
     const Point q = v[(m + 1) % n];
     area_[m + 1] = area_[m] + cross(p, q);
-    parity_[m + 1] = parity_[m] + (ray_crosses(p, q, probe) ? 1 : 0);
+    parity_[m + 1] = parity_[m] + (exact::crosses_ray(p, q, probe) ? 1 : 0);
   }
 }
 
-bool LoopSums::crosses(Point p, Point q) const { return ray_crosses(p, q, probe_); }
+bool LoopSums::crosses(Point p, Point q) const { return exact::crosses_ray(p, q, probe_); }
 
 double LoopSums::twice_area(Point a, int first, int last, Point b) const {
   const double chain = last >= first ? area_[last] - area_[first] : area_.back() - area_[first] + area_[last];
@@ -52,7 +50,7 @@ double loop_twice_area(const std::vector<Point>& v, Point a, int first, int last
 
 bool loop_contains(const std::vector<Point>& v, Point a, int first, int last, Point b, Point probe) {
   int count = 0;
-  for_loop_edges(v, a, first, last, b, [&](Point p, Point q) { count += ray_crosses(p, q, probe) ? 1 : 0; });
+  for_loop_edges(v, a, first, last, b, [&](Point p, Point q) { count += exact::crosses_ray(p, q, probe) ? 1 : 0; });
   return count % 2 == 1;
 }
 

@@ -13,8 +13,8 @@
 namespace alphadecomp::detail {
 
 // A direction from v with its half-turn class about `ref` (v's outgoing
-// edge), so that the counter-clockwise order from ref (split_detail's
-// ccw_before()) takes one cross product.
+// edge), so that the counter-clockwise order from ref (exact::ccw_before())
+// takes one cross product.
 struct Dir {
   IVec d;
   int half = 0;
@@ -40,7 +40,7 @@ class Horizon {
 
   // The segment ab hides what lies beyond it within the directions it spans.
   void add(const IPoint& a, const IPoint& b) {
-    if (a == apex_ || b == apex_ || split_detail::orient(a, b, apex_) == 0) return;
+    if (a == apex_ || b == apex_ || exact::orient(a, b, apex_) == 0) return;
     IVec s = a - apex_, t = b - apex_;
     if (cross(s, t) < 0) std::swap(s, t);
     const int id = static_cast<int>(occluders_.size());
@@ -57,7 +57,7 @@ class Horizon {
     --it;
     if (before_(it->second.end, d)) return false;
     const Occluder& o = occluders_[static_cast<std::size_t>(it->second.occluder)];
-    return !(o.a == u || o.b == u) && split_detail::segments_meet(apex_, u, o.a, o.b);
+    return !(o.a == u || o.b == u) && exact::segments_meet(apex_, u, o.a, o.b);
   }
 
   // Every vertex in the box is hidden: each direction of the box inside v's
@@ -93,7 +93,7 @@ class Horizon {
 
   // The wedge from s counter-clockwise to t (narrower than pi) within v's
   // interior angle [ref, in], as one or two closed spans.
-  [[nodiscard]] Dir dir(const IVec& d) const { return {d, split_detail::half_turn_class(ref_.d, d)}; }
+  [[nodiscard]] Dir dir(const IVec& d) const { return {d, exact::half_turn_class(ref_.d, d)}; }
 
   template <class F>
   void for_clipped(const Dir& s, const Dir& t, F&& f) const {
@@ -148,12 +148,12 @@ class Horizon {
     const Occluder& a = occluders_[static_cast<std::size_t>(e)];
     const Occluder& b = occluders_[static_cast<std::size_t>(o)];
     auto on_side = [](i64 side, i64 ref) { return side == 0 || (side > 0) == (ref > 0); };
-    const i64 vb = split_detail::orient(b.a, b.b, apex_);
-    const bool a_near = on_side(split_detail::orient(b.a, b.b, a.a), vb) && on_side(split_detail::orient(b.a, b.b, a.b), vb);
-    const bool a_far = on_side(split_detail::orient(b.a, b.b, a.a), -vb) && on_side(split_detail::orient(b.a, b.b, a.b), -vb);
+    const i64 vb = exact::orient(b.a, b.b, apex_);
+    const bool a_near = on_side(exact::orient(b.a, b.b, a.a), vb) && on_side(exact::orient(b.a, b.b, a.b), vb);
+    const bool a_far = on_side(exact::orient(b.a, b.b, a.a), -vb) && on_side(exact::orient(b.a, b.b, a.b), -vb);
     if (a_near != a_far) return a_near;
-    const i64 va = split_detail::orient(a.a, a.b, apex_);
-    return on_side(split_detail::orient(a.a, a.b, b.a), -va) && on_side(split_detail::orient(a.a, a.b, b.b), -va);
+    const i64 va = exact::orient(a.a, a.b, apex_);
+    return on_side(exact::orient(a.a, a.b, b.a), -va) && on_side(exact::orient(a.a, a.b, b.b), -va);
   }
 
   bool covered(const Dir& lo, const Dir& hi, const IPoint (&corners)[4], int& budget) const {
@@ -173,9 +173,9 @@ class Horizon {
   // All four corners lie strictly on the far side of the occluder's line from v.
   bool beyond(int id, const IPoint (&corners)[4]) const {
     const Occluder& o = occluders_[static_cast<std::size_t>(id)];
-    const bool left = split_detail::orient(o.a, o.b, apex_) > 0;
+    const bool left = exact::orient(o.a, o.b, apex_) > 0;
     for (const IPoint& c : corners) {
-      const i64 side = split_detail::orient(o.a, o.b, c);
+      const i64 side = exact::orient(o.a, o.b, c);
       if (left ? side >= 0 : side <= 0) return false;
     }
     return true;

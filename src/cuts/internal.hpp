@@ -15,17 +15,17 @@
 #include "alphadecomp/features.hpp"
 #include "alphadecomp/geometry.hpp"
 #include "cuts/edge_index.hpp"
-#include "decompose/split_exact.hpp"
+#include "geometry/exact.hpp"
 
 namespace alphadecomp::detail {
 
 using i64 = std::int64_t;
 
 // The exact grid vector and its products are the ones split() and check() use.
-using IVec = split_detail::Vec;
-using split_detail::operator-;
-using split_detail::cross;
-using split_detail::dot;
+using IVec = exact::Vec;
+using exact::operator-;
+using exact::cross;
+using exact::dot;
 
 IPoint grid_vertex(const Shape& shape, VertexRef v);
 // P's area centroid in grid coordinates (not rounded), the reference point of
@@ -50,9 +50,9 @@ Corner corner(const Shape& shape, VertexRef v);
 // The counter-clockwise sweep from a to b is smaller than pi.
 inline bool below_pi(IVec a, IVec b) { return cross(a, b) > 0; }
 // The counter-clockwise sweep from a to b is at most pi: not a reflex angle.
-// A straight angle counts, up to the grid's rounding (split_exact.hpp).
+// A straight angle counts, up to the grid's rounding (geometry/exact.hpp).
 inline bool at_most_pi(IVec a, IVec b) {
-  return cross(a, b) > 0 || (dot(a, b) < 0 && split_detail::parallel_up_to_snapping(a, b));
+  return cross(a, b) > 0 || (dot(a, b) < 0 && exact::parallel_up_to_snapping(a, b));
 }
 
 // Whether directions sorted in the corner's order split it into angles of at

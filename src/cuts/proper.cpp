@@ -27,7 +27,7 @@ bool ProperDiagonals::operator()(VertexRef s, VertexRef t) const {
   return !index_->any_near_segment(a, b, [&](int i) {
     const BoundaryEdge& e = edges[static_cast<std::size_t>(i)];
     if (e.a == a || e.b == a || e.a == b || e.b == b) return false;
-    return split_detail::segments_meet(a, b, e.a, e.b);
+    return exact::segments_meet(a, b, e.a, e.b);
   });
 }
 

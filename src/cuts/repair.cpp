@@ -53,12 +53,8 @@ bool diagonals_cross(const Shape& shape, const Cut& a, const Cut& b) {
   if (a.from == b.from || a.from == b.to || a.to == b.from || a.to == b.to) return false;
   const IPoint p = detail::grid_vertex(shape, a.from), q = detail::grid_vertex(shape, a.to);
   const IPoint r = detail::grid_vertex(shape, b.from), s = detail::grid_vertex(shape, b.to);
-  auto side = [](const IPoint& o, const IPoint& e, const IPoint& x) {
-    const detail::i64 c = detail::cross(detail::operator-(e, o), detail::operator-(x, o));
-    return (c > 0) - (c < 0);
-  };
   // Proper diagonals pass through no vertex, so meeting means crossing.
-  return side(p, q, r) * side(p, q, s) < 0 && side(r, s, p) * side(r, s, q) < 0;
+  return exact::segments_cross(p, q, r, s);
 }
 
 }  // namespace alphadecomp

@@ -17,12 +17,11 @@
 #include "alphadecomp/decompose.hpp"
 #include "alphadecomp/part_cuts.hpp"
 #include "cuts/edge_index.hpp"
-#include "decompose/split_exact.hpp"
+#include "geometry/exact.hpp"
 
 namespace alphadecomp {
 namespace {
-using namespace split_detail;
-__extension__ typedef __int128 i128;
+using namespace exact;
 
 std::string num(double v) {
   std::ostringstream s;
@@ -128,24 +127,8 @@ std::string check_cut_pair(const Context& c, const std::vector<Cut>& cuts, std::
   const IPoint s = (a == p || a == q) ? a : b;
   const IPoint u = s == a ? b : a;
   const IPoint w = (s == p) ? q : p;
-  if (orient(s, u, w) == 0 && dot(u - s, w - s) > 0) return pair + " overlap from " + at(c.user(s));
+  if (same_ray(s, u, w)) return pair + " overlap from " + at(c.user(s));
   return "";
-}
-
-struct Box {
-  i64 x0, y0, x1, y1;
-  [[nodiscard]] bool meets(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
-};
-
-Box box_of(const IRing& r) {
-  Box b{r[0].x, r[0].y, r[0].x, r[0].y};
-  for (const IPoint& q : r) {
-    b.x0 = std::min(b.x0, q.x);
-    b.y0 = std::min(b.y0, q.y);
-    b.x1 = std::max(b.x1, q.x);
-    b.y1 = std::max(b.y1, q.y);
-  }
-  return b;
 }
 
 // ---------------------------------------------------------------- components
@@ -154,16 +137,6 @@ struct Visit {
   int ring;
   int index;
 };
-
-i128 twice_area(const IRing& r) {
-  i128 a = 0;
-  for (std::size_t i = 0, n = r.size(); i < n; ++i) {
-    const IPoint& p = r[i];
-    const IPoint& q = r[(i + 1) % n];
-    a += static_cast<i128>(p.x) * q.y - static_cast<i128>(q.x) * p.y;
-  }
-  return a;
-}
 
 const IRing& ring_of(const IPolygon& p, int k) { return k == 0 ? p.outer : p.holes[k - 1]; }
 
@@ -195,7 +168,7 @@ std::string check_ring_shape(const IRing& r, const std::string& label, const Con
     const IPoint& v = r[i];
     const IPoint& w = r[(i + 1) % n];
     if (v == w) return label + " repeats vertex " + at(c.user(v));
-    if (orient(u, v, w) == 0 && dot(u - v, w - v) > 0) return label + " folds back at vertex " + at(c.user(v));
+    if (same_ray(v, u, w)) return label + " folds back at vertex " + at(c.user(v));
   }
   return "";
 }
@@ -216,8 +189,7 @@ std::vector<std::pair<EdgeRef, EdgeRef>> crossing_pairs(const IPolygon& g, const
   auto folds_back = [](const detail::BoundaryEdge& e, const detail::BoundaryEdge& f) {
     const detail::BoundaryEdge& first = e.b == f.a ? e : f;
     const detail::BoundaryEdge& second = e.b == f.a ? f : e;
-    if (orient(first.a, first.b, second.b) != 0) return false;
-    return dot(second.b - first.b, first.a - first.b) > 0;
+    return same_ray(first.b, first.a, second.b);
   };
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const detail::BoundaryEdge& e = edges[i];
@@ -256,7 +228,7 @@ std::string check_crossings(const IPolygon& g, const detail::EdgeIndex& index, c
     const IPoint s = (ea == fa || ea == fb) ? ea : eb;
     const IPoint u = s == ea ? eb : ea;
     const IPoint w = s == fa ? fb : fa;
-    if (orient(s, u, w) == 0 && dot(u - s, w - s) > 0) return label + " is not simple: two edges overlap at " + at(c.user(s));
+    if (same_ray(s, u, w)) return label + " is not simple: two edges overlap at " + at(c.user(s));
   }
   return "";
 }
@@ -299,8 +271,8 @@ std::string check_holes_inside(const IPolygon& g, const detail::EdgeIndex& index
     crossed.clear();
     index.along_ray(q, [&](int id) {
       const detail::BoundaryEdge& e = index.edges()[static_cast<std::size_t>(id)];
-      if (e.boundary == 0 && on_closed_segment(e.a, e.b, q)) on_outer = true;
-      if ((e.a.y > q.y) != (e.b.y > q.y) && (orient(e.a, e.b, q) > 0) == (e.b.y > e.a.y)) crossed.push_back(e.boundary);
+      if (e.boundary == 0 && on_segment(e.a, e.b, q)) on_outer = true;
+      if (crosses_ray(e.a, e.b, q)) crossed.push_back(e.boundary);
     });
     std::sort(crossed.begin(), crossed.end());
     auto odd = [&](int k) {
@@ -311,8 +283,7 @@ std::string check_holes_inside(const IPolygon& g, const detail::EdgeIndex& index
     for (auto it = crossed.begin(); it != crossed.end(); it = std::upper_bound(it, crossed.end(), *it)) {
       const auto o = static_cast<std::size_t>(*it - 1);
       if (*it == 0 || o == h) continue;
-      const Box& b = boxes[o];
-      if (q.x < b.x0 || q.x > b.x1 || q.y < b.y0 || q.y > b.y1 || !odd(*it)) continue;
+      if (!boxes[o].contains(q) || !odd(*it)) continue;
       return label + ": hole " + std::to_string(h) + " lies inside hole " + std::to_string(o);
     }
   }
@@ -341,7 +312,7 @@ std::string check_component(const Context& c, const Polygon& comp, std::size_t c
     const IRing& r = ring_of(g, k);
     const std::string ring = label + " " + ring_label(k);
     if (std::string e = check_ring_shape(r, ring, c); !e.empty()) return e;
-    const i128 a2 = twice_area(r);
+    const i128 a2 = exact::twice_area(r);
     if (k == 0 && a2 <= 0) return ring + " is not counter-clockwise";
     if (k > 0 && a2 >= 0) return ring + " is not clockwise";
   }
@@ -405,7 +376,7 @@ std::string find_overlap(const Context& c, const std::vector<IPolygon>& grids) {
   }
   for (std::size_t i = 0; i < grids.size(); ++i) {
     for (std::size_t j = i + 1; j < grids.size(); ++j) {
-      if (!boxes[i].meets(boxes[j])) continue;
+      if (!boxes[i].overlaps(boxes[j])) continue;
       const Paths both = clip(paths[i], paths[j], ClipperLib::ctIntersection);
       if (net_area(both) > 0) {
         return "components " + std::to_string(i) + " and " + std::to_string(j) + " overlap near " +
@@ -418,7 +389,7 @@ std::string find_overlap(const Context& c, const std::vector<IPolygon>& grids) {
 
 i128 twice_area(const IPolygon& g) {
   i128 a = 0;
-  for (int k = 0; k < static_cast<int>(1 + g.holes.size()); ++k) a += twice_area(ring_of(g, k));
+  for (int k = 0; k < static_cast<int>(1 + g.holes.size()); ++k) a += exact::twice_area(ring_of(g, k));
   return a;
 }
 
@@ -591,7 +562,7 @@ int unresolved_at(const std::vector<IPolygon>& grids, const Visits& visits, cons
     const IPoint& a = r[(i + n - 1) % n];
     const IPoint& b = r[(i + 1) % n];
     // Straight up to the grid's rounding is resolved, as in the cut stage's at_most_pi().
-    const bool straight = split_detail::dot(v - a, b - v) > 0 && split_detail::parallel_up_to_snapping(v - a, b - v);
+    const bool straight = exact::dot(v - a, b - v) > 0 && exact::parallel_up_to_snapping(v - a, b - v);
     if (orient(a, v, b) < 0 && !straight) return static_cast<int>(at.component);
   }
   return -1;

@@ -11,7 +11,7 @@
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/limits.hpp"
 #include "alphadecomp/part_cuts.hpp"
-#include "decompose/split_exact.hpp"
+#include "geometry/exact.hpp"
 #include "decompose/stages.hpp"
 #include "decompose/steiner.hpp"
 
@@ -101,7 +101,7 @@ bool blocked(const Shape& shape, const Cut& c, const std::vector<detail::Segment
       if ((a == p && b == q) || (a == q && b == p)) return true;
       continue;  // a fallback cut ends at a vertex of P strictly inside its angle, so only collinear overlap could meet
     }
-    if (split_detail::segments_meet(a, b, p, q)) return true;
+    if (exact::segments_meet(a, b, p, q)) return true;
   }
   return false;
 }

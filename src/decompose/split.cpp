@@ -15,11 +15,11 @@
 #include "alphadecomp/decompose.hpp"
 #include "alphadecomp/errors.hpp"
 #include "cuts/edge_index.hpp"
-#include "decompose/split_exact.hpp"
+#include "geometry/exact.hpp"
 
 namespace alphadecomp {
 namespace {
-using namespace split_detail;
+using namespace exact;
 
 std::string vertex_name(VertexRef v) {
   return "(" + std::to_string(v.boundary) + ", " + std::to_string(v.index) + ")";
@@ -45,18 +45,10 @@ struct VertexTable {
 };
 
 Grid grid_of(const Polygon& p) {
-  double x0 = p.outer[0].x, y0 = p.outer[0].y, x1 = x0, y1 = y0;
-  for (std::size_t k = 0; k < p.boundary_count(); ++k) {
-    for (const Point& q : p.boundary(k)) {
-      x0 = std::min(x0, q.x);
-      y0 = std::min(y0, q.y);
-      x1 = std::max(x1, q.x);
-      y1 = std::max(y1, q.y);
-    }
-  }
   // For a normalised P this grid is its own grid or a finer power of two of
   // it, so the map is exact.
-  return grid_for_bounds(x0, y0, x1, y1);
+  const Bounds b = bounds_of(p);
+  return grid_for_bounds(b.x0, b.y0, b.x1, b.y1);
 }
 
 VertexTable vertex_table(const Polygon& p) {
@@ -210,27 +202,11 @@ int surrounding_face(const VertexTable& t, const std::vector<std::vector<int>>& 
   throw GeometryError("split: no face surrounds the hole group at vertex " + std::to_string(m));
 }
 
-struct Box {
-  i64 x0, y0, x1, y1;
-  bool contains(const IPoint& q) const { return x0 <= q.x && q.x <= x1 && y0 <= q.y && q.y <= y1; }
-};
-
 IRing grid_ring(const VertexTable& t, const std::vector<int>& ids) {
   IRing r;
   r.reserve(ids.size());
   for (int v : ids) r.push_back(t.pos[v]);
   return r;
-}
-
-Box box_of(const IRing& r) {
-  Box b{r[0].x, r[0].y, r[0].x, r[0].y};
-  for (const IPoint& q : r) {
-    b.x0 = std::min(b.x0, q.x);
-    b.y0 = std::min(b.y0, q.y);
-    b.x1 = std::max(b.x1, q.x);
-    b.y1 = std::max(b.y1, q.y);
-  }
-  return b;
 }
 
 Ring user_ring(const VertexTable& t, const std::vector<int>& ids) {
@@ -341,7 +317,7 @@ std::vector<Polygon> split(const Polygon& p, const std::vector<Cut>& cuts) {
     around.clear();
     index.along_ray(q, [&](int id) {
       const detail::BoundaryEdge& e = index.edges()[static_cast<std::size_t>(id)];
-      if ((e.a.y > q.y) != (e.b.y > q.y) && (orient(e.a, e.b, q) > 0) == (e.b.y > e.a.y)) around.push_back(e.boundary);
+      if (crosses_ray(e.a, e.b, q)) around.push_back(e.boundary);
     });
     std::sort(around.begin(), around.end());
     int best = -1;

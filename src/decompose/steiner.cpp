@@ -18,12 +18,12 @@
 #include "alphadecomp/cuts.hpp"
 #include "cuts/horizon.hpp"
 #include "cuts/internal.hpp"
-#include "decompose/split_exact.hpp"
+#include "geometry/exact.hpp"
 
 namespace alphadecomp::detail {
 namespace {
 
-namespace sx = split_detail;
+namespace sx = exact;
 
 struct Near {
   double distance;
@@ -66,9 +66,9 @@ bool blocks(const IPoint& v, const IPoint& q, const Segment& obstacle) {
   const IPoint s = (a == v || b == v) ? v : q;
   const IPoint u = s == v ? q : v;
   const IPoint w = s == a ? b : a;
-  if (sx::orient(s, u, w) == 0 && dot(u - s, w - s) > 0) return true;
+  if (sx::same_ray(s, u, w)) return true;
   // Sharing one end, they can still meet at the other end's segment.
-  return sx::on_closed_segment(s, w, u) || sx::on_closed_segment(s, u, w);
+  return sx::on_segment(s, w, u) || sx::on_segment(s, u, w);
 }
 
 // No obstacle blocks the closed segment vq.
@@ -664,7 +664,7 @@ namespace alphadecomp {
 
 std::string refined_view(const Shape& shape, const FeatureSet& features, const Polygon& refined, Shape& out,
                          FeatureSet& out_features) {
-  namespace sx = split_detail;
+  namespace sx = exact;
   using sx::operator-;
   const Polygon& p = shape.polygon;
   if (refined.boundary_count() != p.boundary_count())
@@ -686,7 +686,7 @@ std::string refined_view(const Shape& shape, const FeatureSet& features, const P
       for (; j < f.size() && !(i + 1 < r.size() && f[j] == r[i + 1]); ++j) {
         const IPoint q = to_grid(shape.grid, f[j]);
         const bool exact = from_grid(shape.grid, q) == f[j];
-        const bool inside = sx::orient(a, b, q) == 0 && sx::dot(q - a, b - a) > 0 && sx::dot(q - b, a - b) > 0;
+        const bool inside = sx::on_open_segment(a, b, q);
         if (!exact || !inside || sx::dot(q - last, b - a) <= 0)
           return where + " vertex " + std::to_string(j) + " does not lie on edge " + std::to_string(i) + " of P";
         last = q;

@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "alphadecomp/eval.hpp"
+#include "geometry/exact.hpp"
 
 namespace alphadecomp {
 
@@ -138,10 +139,7 @@ bool inside_ring(Point p, const Ring& r) {
   for (std::size_t i = 0; i < r.size(); ++i) {
     const Point& a = r[i];
     const Point& b = r[(i + 1) % r.size()];
-    if ((a.y > p.y) != (b.y > p.y)) {
-      const double xi = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
-      if (p.x < xi) in = !in;
-    }
+    if (exact::crosses_ray(a, b, p)) in = !in;
   }
   return in;
 }

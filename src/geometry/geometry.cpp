@@ -12,7 +12,8 @@
 
 #include "alphadecomp/errors.hpp"
 #include "geometry/sweep.hpp"
-#include "io/ring_locator.hpp"
+#include "geometry/exact.hpp"
+#include "geometry/ring_locator.hpp"
 
 namespace alphadecomp {
 
@@ -150,14 +151,8 @@ int locate(const Ring& r, Point q) {
   for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
     const Point& a = r[j];
     const Point& b = r[i];
-    if (orient(a, b, q) == 0 && std::min(a.x, b.x) <= q.x && q.x <= std::max(a.x, b.x) &&
-        std::min(a.y, b.y) <= q.y && q.y <= std::max(a.y, b.y)) {
-      return 0;
-    }
-    if ((a.y > q.y) != (b.y > q.y)) {
-      const double x = a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y);
-      if (q.x < x) inside = !inside;
-    }
+    if (exact::on_segment(a, b, q)) return 0;
+    if (exact::crosses_ray(a, b, q)) inside = !inside;
   }
   return inside ? 1 : -1;
 }
@@ -197,25 +192,9 @@ std::vector<std::pair<EdgeRef, EdgeRef>> crossing_edges(const IPolygon& p, std::
   return sweep::meeting_edges(sweep::rings_of(p), max_report);
 }
 
-namespace {
-void bounds(const Polygon& p, double& x0, double& y0, double& x1, double& y1) {
-  x0 = y0 = std::numeric_limits<double>::infinity();
-  x1 = y1 = -std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < p.boundary_count(); ++k) {
-    for (const Point& q : p.boundary(k)) {
-      x0 = std::min(x0, q.x);
-      y0 = std::min(y0, q.y);
-      x1 = std::max(x1, q.x);
-      y1 = std::max(y1, q.y);
-    }
-  }
-}
-}  // namespace
-
 std::vector<std::pair<EdgeRef, EdgeRef>> crossing_edges(const Polygon& p, std::size_t max_report) {
-  double x0, y0, x1, y1;
-  bounds(p, x0, y0, x1, y1);
-  return crossing_edges(to_grid(grid_for_bounds(x0, y0, x1, y1), p), max_report);
+  const exact::Bounds b = exact::bounds_of(p);
+  return crossing_edges(to_grid(grid_for_bounds(b.x0, b.y0, b.x1, b.y1), p), max_report);
 }
 
 // ---------------------------------------------------------------- normalisation
@@ -242,7 +221,7 @@ void validate_input(const Polygon& input) {
   // Traced images bring tens of thousands of noise holes: one scan of the
   // outer ring per hole vertex would be quadratic.
   if (input.holes.empty()) return;
-  const io_detail::RingLocator outer(input.outer);
+  const detail::RingLocator outer(input.outer);
   for (std::size_t k = 0; k < input.holes.size(); ++k) {
     const Ring& h = input.holes[k];
     for (std::size_t i = 0; i < h.size(); ++i) {

@@ -14,6 +14,7 @@
 
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/geometry.hpp"
+#include "geometry/exact.hpp"
 
 namespace alphadecomp {
 namespace {
@@ -29,13 +30,7 @@ Circle min_enclosing_circle(const Polygon& p) {
   // keeps squares and products of coordinates finite and normal whatever the
   // input's scale (1e-200 or 1e200). Only a shape far from the origin for its
   // size (|x| beyond 2^900 of its extent) is also moved to the grid's origin.
-  double x0 = p.outer[0].x, y0 = p.outer[0].y, x1 = x0, y1 = y0;
-  for (const Point& q : p.outer) {
-    x0 = std::min(x0, q.x);
-    y0 = std::min(y0, q.y);
-    x1 = std::max(x1, q.x);
-    y1 = std::max(y1, q.y);
-  }
+  const auto [x0, y0, x1, y1] = exact::bounds_of(p.outer);
   const Grid g = grid_for_bounds(x0, y0, x1, y1);
   const double s = g.scale;
   const double far = std::max({std::abs(x0), std::abs(x1), std::abs(y0), std::abs(y1)}) * s;

@@ -710,7 +710,7 @@ std::string short_number(double v) {
 // The grid for the input's bounding box, in one pass that also refuses
 // non-finite coordinates (naming the vertex, as validate_input does).
 Grid grid_of(const Polygon& input) {
-  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  exact::Bounds b;
   for (std::size_t k = 0; k < input.boundary_count(); ++k) {
     const Ring& r = input.boundary(k);
     for (std::size_t i = 0; i < r.size(); ++i) {
@@ -719,12 +719,10 @@ Grid grid_of(const Polygon& input) {
         throw InputError((k == 0 ? std::string("outer boundary") : "hole " + std::to_string(k)) +
                              " has a non-finite coordinate",
                          "", 0, static_cast<int>(i));
-      x0 = std::min(x0, q.x);
-      y0 = std::min(y0, q.y);
-      x1 = std::max(x1, q.x);
-      y1 = std::max(y1, q.y);
+      b.add(q);
     }
   }
+  const auto [x0, y0, x1, y1] = b;
   // Areas, squared lengths and the shoelace products of later stages are
   // doubles in the input's units: beyond these bounds they would overflow or
   // underflow, so such input cannot be represented and is refused.

@@ -37,11 +37,7 @@ bool folds_back(const Seg& e, const Seg& f) {
   const Seg* first = &e;
   const Seg* second = &f;
   if (!(e.b == f.a)) std::swap(first, second);
-  const IPoint& p = first->a;
-  const IPoint& q = first->b;
-  const IPoint& s = second->b;
-  if (orient(p, q, s) != 0) return false;
-  return (s.x - q.x) * (p.x - q.x) + (s.y - q.y) * (p.y - q.y) > 0;
+  return exact::same_ray(first->b, first->a, second->b);
 }
 
 bool consecutive(const Seg& e, const Seg& f) {

@@ -14,7 +14,7 @@
 #include "alphadecomp/geometry.hpp"
 #include "alphadecomp/io.hpp"
 #include "io/io_detail.hpp"
-#include "io/ring_locator.hpp"
+#include "geometry/ring_locator.hpp"
 
 namespace alphadecomp {
 namespace io_detail {
@@ -226,7 +226,7 @@ class PolyParser {
       polygons.push_back(Polygon{std::move(c.ring), {}});
     }
     if (polygons.empty()) throw InputError("no 'out' chain: every chain is a hole", name_);
-    std::vector<std::unique_ptr<RingLocator>> locators(polygons.size());
+    std::vector<std::unique_ptr<detail::RingLocator>> locators(polygons.size());
     for (std::size_t k = 0; k < chains.size(); ++k) {
       Chain& c = chains[k];
       if (c.outer) continue;
@@ -244,11 +244,11 @@ class PolyParser {
   // than testing one vertex keeps a hole that crosses its outer chain, as the
   // example in POLY_FORMAT.txt does, for normalize() to repair.
   static std::size_t host_of(const Ring& hole, const PolygonSet& polygons, const std::vector<double>& areas,
-                             std::vector<std::unique_ptr<RingLocator>>& locators) {
+                             std::vector<std::unique_ptr<detail::RingLocator>>& locators) {
     std::size_t best = polygons.size();
     std::size_t best_inside = 0;
     for (std::size_t p = 0; p < polygons.size(); ++p) {
-      if (!locators[p]) locators[p] = std::make_unique<RingLocator>(polygons[p].outer);
+      if (!locators[p]) locators[p] = std::make_unique<detail::RingLocator>(polygons[p].outer);
       std::size_t inside = 0;
       for (const Point& q : hole) inside += locators[p]->locate(q) > 0 ? 1 : 0;
       if (inside == 0) continue;

@@ -1,7 +1,8 @@
 #include "alphadecomp/report.hpp"
 
-#include "alphadecomp/alphadecomp.hpp"
+#include "alphadecomp/errors.hpp"
 #include "alphadecomp/limits.hpp"
+#include "alphadecomp/options.hpp"
 
 #include <nlohmann/json.hpp>
 

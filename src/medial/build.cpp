@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "alphadecomp/errors.hpp"
+#include "geometry/exact.hpp"
 #include "medial/axis.hpp"
 #include "medial/circle_events.hpp"
 
@@ -37,12 +38,6 @@ using medial::SiteRef;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 enum Side : std::uint8_t { kUnknown = 0, kExterior = 1, kInterior = 2 };
-
-// Exact turn at a vertex: > 0 for a left turn, i.e. a convex vertex of P
-// (interior to the left of every boundary).
-std::int64_t turn(const IPoint& a, const IPoint& b, const IPoint& c) {
-  return (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
-}
 
 class DisjointSets {
  public:
@@ -107,9 +102,10 @@ class Builder {
   int ring_size(int k) const { return static_cast<int>(axis_.rings[k].size()); }
   const IPoint& vertex(int k, int i) const { return axis_.rings[k][i]; }
 
+  // A left turn, as the interior lies to the left of every boundary.
   bool convex(int k, int i) const {
     const int n = ring_size(k);
-    return turn(vertex(k, (i + n - 1) % n), vertex(k, i), vertex(k, (i + 1) % n)) > 0;
+    return exact::orient(vertex(k, (i + n - 1) % n), vertex(k, i), vertex(k, (i + 1) % n)) > 0;
   }
 
   // The vertex shared by two segment sites, or -1 if they are not adjacent.

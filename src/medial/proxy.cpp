@@ -54,6 +54,7 @@
 
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/limits.hpp"
+#include "geometry/exact.hpp"
 #include "medial/axis.hpp"
 #include "medial/circle_events.hpp"
 #include "medial/interval_index.hpp"
@@ -573,8 +574,7 @@ class Proxy {
 
   // Whether segment pq crosses the ray from the root to +x (half-open in y).
   static bool ray_crosses(const HoleRoot& h, double px, double py, double qx, double qy) {
-    if ((py > h.y) == (qy > h.y)) return false;
-    return px + (h.y - py) * (qx - px) / (qy - py) > h.x;
+    return exact::crosses_ray(Point{px, py}, Point{qx, qy}, Point{h.x, h.y});
   }
 
   // True if the bridge's chain from pocket.first to pocket.last, closed by

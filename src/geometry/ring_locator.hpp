@@ -1,12 +1,14 @@
-// Point location against one ring for many query points (assigning the holes
-// of a .poly file to their outer chains), without the O(n) scan per query.
+// Point location against one ring for many query points (the holes of a
+// polygon against its outer ring, those of a .poly file against their outer
+// chains), without the O(n) scan per query: locate() through an index.
 #pragma once
 #include <cstdint>
 #include <vector>
 
 #include "alphadecomp/types.hpp"
+#include "geometry/exact.hpp"
 
-namespace alphadecomp::io_detail {
+namespace alphadecomp::detail {
 
 // The ring's edges bucketed into horizontal slabs; a query only tests the
 // edges of its slab. The slab count is chosen so that edges spanning many
@@ -21,9 +23,9 @@ class RingLocator {
   [[nodiscard]] std::size_t slab_of(double y) const;
 
   const Ring& ring_;
-  double min_x_ = 0, min_y_ = 0, max_x_ = 0, max_y_ = 0;
+  exact::Bounds bounds_;
   double slab_height_ = 1;
   std::vector<std::vector<std::uint32_t>> slabs_;  // edge i runs from ring[i] to ring[i+1]
 };
 
-}  // namespace alphadecomp::io_detail
+}  // namespace alphadecomp::detail
