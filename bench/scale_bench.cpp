@@ -227,7 +227,7 @@ int main(int argc, char** argv) {
     const std::int64_t decompose_heap = bench::g_peak_heap.load() - base;
     const std::pair<const char*, detail::StageTime> steps[] = {
         {"candidates", clock.candidates}, {"rejection", clock.rejection}, {"cut_sets", clock.cut_problem},
-        {"selection", clock.selection},   {"fallback", clock.fallback},   {"split", clock.split}};
+        {"selection", clock.selection},   {"fallback", clock.leftovers},   {"split", clock.split}};
     for (const auto& [name, t] : steps) stages.add(name, t.cpu, t.wall, decompose_heap);
 
     std::string problem;

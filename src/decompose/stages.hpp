@@ -15,7 +15,7 @@ struct DecomposeClock {
   StageTime rejection;    // Section 5.1's early rejection
   StageTime cut_problem;  // minimum cut sets, repair cuts, conflicts
   StageTime selection;    // the DP (or the exact solver)
-  StageTime fallback;     // Steiner, two-diagonal and backup cuts, with any re-selection
+  StageTime leftovers;    // resolve_leftovers(): fallback and backup cuts, with any re-selection
   StageTime split;        // the components
 };
 
