@@ -34,7 +34,7 @@ void BM_Features(benchmark::State& state, const Shape* s, int steps) {
   std::size_t n = 0;
   for (auto _ : state) {
     FeatureSet fs = features(*s, o);
-    n = fs.features.size();
+    n = fs.minima.size();
     benchmark::DoNotOptimize(fs);
   }
   state.counters["vertices"] = static_cast<double>(s->polygon.vertex_count());

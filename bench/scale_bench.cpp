@@ -34,6 +34,7 @@
 #include "alphadecomp/alphadecomp.hpp"
 #include "alphadecomp/cuts.hpp"
 #include "decompose/stages.hpp"
+#include "geometry/exact.hpp"
 #include "heap_counter.hpp"
 #include "scale_shapes.hpp"
 
@@ -80,9 +81,7 @@ Shape prepared(const Polygon& input) {
   Shape s;
   s.grid = grid_for_bounds(x0, y0, x1, y1);
   IPolygon ip = to_grid(s.grid, input);
-  auto orient = [](const IPoint& a, const IPoint& b, const IPoint& c) {
-    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-  };
+  using exact::orient;
   auto clean = [&](IRing& r, bool ccw) {
     IRing out;
     for (const IPoint& p : r) {
@@ -251,7 +250,7 @@ int main(int argc, char** argv) {
     j["vertices"] = shape.polygon.vertex_count();
     j["holes"] = shape.polygon.holes.size();
     j["bridges"] = bridge_count;
-    j["features"] = features.features.size();
+    j["features"] = features.minima.size();
     j["candidates"] = d.stats.candidates;
     j["cut_sets"] = d.stats.cut_sets;
     j["conflicts"] = d.stats.conflicts;

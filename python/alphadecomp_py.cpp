@@ -374,7 +374,7 @@ py::array_t<double> segments_to(const std::vector<Cut>& cuts) {
 
 std::vector<Feature> intolerable(const FeatureSet& fs, double tau) {
   std::vector<Feature> out;
-  for (const Feature& f : fs.features) {
+  for (const Feature& f : fs.minima) {
     if (f.concavity > tau) out.push_back(f);
   }
   return out;
@@ -974,7 +974,7 @@ void bind_results(py::module_& m) {
       .def_property_readonly("cut_segments", [](const PyDecomposition& d) {
             return segments_to(d.result.decomposition.cuts);
           }, "the cuts as a K x 2 x 2 array")
-      .def_property_readonly("pocket_minima", [](const PyDecomposition& d) { return d.result.features.features; },
+      .def_property_readonly("pocket_minima", [](const PyDecomposition& d) { return d.result.features.minima; },
                              "empty for method='acd'")
       .def_property_readonly("intolerable_minima", [](const PyDecomposition& d) {
             return intolerable(d.result.features, method_tau(d.options));
@@ -1014,7 +1014,7 @@ void bind_results(py::module_& m) {
   py::class_<PyFeatures>(m, "Features", "What features() returns.")
       .def_readonly("shape", &PyFeatures::shape)
       .def_readonly("tau", &PyFeatures::tau)
-      .def_property_readonly("pocket_minima", [](const PyFeatures& f) { return f.features.features; },
+      .def_property_readonly("pocket_minima", [](const PyFeatures& f) { return f.features.minima; },
                              "by concavity, descending")
       .def_property_readonly("intolerable_minima", [](const PyFeatures& f) { return intolerable(f.features, f.tau); })
       .def_property_readonly("alphas", [](const PyFeatures& f) { return f.features.alphas; })
@@ -1029,12 +1029,12 @@ void bind_results(py::module_& m) {
       .def("persistence_svg", [](const PyFeatures& f, const py::object& width) {
             return persistence_svg(f.features, f.tau, width_option(width));
           }, py::arg("width") = 520.0)
-      .def("__len__", [](const PyFeatures& f) { return f.features.features.size(); })
+      .def("__len__", [](const PyFeatures& f) { return f.features.minima.size(); })
       .def("__getitem__", [](const PyFeatures& f, py::ssize_t i) {
-        const auto n = static_cast<py::ssize_t>(f.features.features.size());
+        const auto n = static_cast<py::ssize_t>(f.features.minima.size());
         if (i < 0) i += n;
         if (i < 0 || i >= n) throw py::index_error("pocket minimum index out of range");
-        return f.features.features[static_cast<std::size_t>(i)];
+        return f.features.minima[static_cast<std::size_t>(i)];
       });
 
   py::class_<PyBridges>(m, "Bridges", "What bridges() returns: a sequence of Bridge.")

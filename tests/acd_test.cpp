@@ -393,7 +393,7 @@ TEST(Acd, PipelineDispatchesOnTheMethod) {
   o.method = Method::Acd;
   o.acd.tau = 0.01;
   const Result r = decompose(s, o);
-  EXPECT_TRUE(r.features.features.empty());
+  EXPECT_TRUE(r.features.minima.empty());
   EXPECT_EQ(r.decomposition.components.size(), 2u);
   const auto j = nlohmann::json::parse(decomposition_json("ell", s, r.features, o, r.decomposition, r.timing));
   EXPECT_EQ(j["params"]["method"], "acd");
@@ -433,11 +433,7 @@ TEST(AcdData, EveryMpeg7ShapeWithinTau) {
 
 TEST(AcdData, EveryAcd2dPolygonWithinTau) {
   ALPHADECOMP_REQUIRE_DATA("acd2d");
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(data_path_)) {
-    if (e.path().extension() == ".poly") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
+  const std::vector<std::filesystem::path> files = files_under(data_path_, ".poly");
   int holes = 0, neurons = 0;
   for (const auto& f : files) {
     const std::string name = f.filename().string();

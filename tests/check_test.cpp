@@ -27,7 +27,7 @@ FeatureSet ell_minimum(const Shape& s, double concavity) {
   m.vertex = vertex_at(s, {1, 1});
   m.point = {1, 1};
   m.concavity = concavity;
-  f.features.push_back(m);
+  f.minima.push_back(m);
   return f;
 }
 
@@ -119,7 +119,7 @@ TEST(Check, AStraightAngleAtAMinimumIsResolved) {
   m.vertex = vertex_at(s, {1, 1});
   m.point = {1, 1};
   m.concavity = 0.2;
-  f.features.push_back(m);
+  f.minima.push_back(m);
   const Decomposition straight = split_into(s, {cut_between(s, {1, 1}, {-1, 1})});
   ASSERT_EQ(straight.components.size(), 2u);
   EXPECT_EQ(check(s, f, straight), "");

@@ -267,7 +267,7 @@ TEST(BatchCli, CtrlCLeavesCompleteValidFiles) {
   }
   // expand_inputs sorts a folder by name: comb-1, comb-10, comb-100, ...
   std::vector<std::string> sorted;
-  for (const auto& e : fs::directory_iterator(t.path() / "in")) sorted.push_back(e.path().stem().string());
+  for (const fs::path& e : alphadecomp::testing::entries_in(t.path() / "in")) sorted.push_back(e.stem().string());
   std::sort(sorted.begin(), sorted.end());
   for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(names[i], sorted[i]) << i;
 
@@ -293,9 +293,9 @@ TEST(BatchCli, CtrlCLeavesCompleteValidFiles) {
   EXPECT_EQ(count(page, "<figure class=\"tile\">"), rows.size());
 
   // No temporary files anywhere.
-  for (const auto& e : fs::recursive_directory_iterator(out)) {
-    const std::string name = e.path().filename().string();
-    EXPECT_EQ(name.find(".partial"), std::string::npos) << e.path();
-    EXPECT_EQ(name.find(".tmp-"), std::string::npos) << e.path();
+  for (const fs::path& e : alphadecomp::testing::entries_under(out)) {
+    const std::string name = e.filename().string();
+    EXPECT_EQ(name.find(".partial"), std::string::npos) << e;
+    EXPECT_EQ(name.find(".tmp-"), std::string::npos) << e;
   }
 }

@@ -49,11 +49,7 @@ void expect_one_line_error(const ShellRun& r, const std::string& part) {
   EXPECT_LT(r.out.size(), 300u) << r.out;
 }
 
-std::size_t entries(const fs::path& dir) {
-  std::size_t n = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
-  return n;
-}
+std::size_t entries(const fs::path& dir) { return alphadecomp::testing::entries_in(dir).size(); }
 
 }  // namespace
 

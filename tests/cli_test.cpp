@@ -256,8 +256,8 @@ TEST(Cli, BatchResultsAreInInputOrderWhateverTheJobs) {
   const std::string page = slurp(t.path() / "j1" / "index.html");
   EXPECT_NE(page.find("svg/a-1.svg"), std::string::npos);
   EXPECT_NE(page.find("failed"), std::string::npos);
-  for (const auto& e : fs::directory_iterator(t.path() / "j1")) {
-    EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << e.path();
+  for (const fs::path& e : alphadecomp::testing::entries_in(t.path() / "j1")) {
+    EXPECT_EQ(e.string().find(".partial"), std::string::npos) << e;
   }
 }
 

@@ -47,7 +47,7 @@ FeatureSet minima(const Shape& s, const std::vector<Minimum>& list) {
     feature.point = m.at;
     feature.concavity = m.concavity;
     feature.parent = m.parent;
-    f.features.push_back(feature);
+    f.minima.push_back(feature);
   }
   return f;
 }
@@ -94,7 +94,7 @@ TEST(SimplifiedPolygon, RejectsFeatureSetsThatDoNotMatchTheShape) {
   f.in_pocket[0].pop_back();
   EXPECT_THROW(simplified_polygon(s, f), InputError);
   f = minima(s, {{{2, 2}, 0.2}});
-  f.features[0].vertex.index = 99;
+  f.minima[0].vertex.index = 99;
   EXPECT_THROW(simplified_polygon(s, f), InputError);
 }
 

@@ -202,8 +202,8 @@ TEST(EvalGallery, SortedByRiAndEscaped) {
   const alphadecomp::testing::TempDir dir("eval-gallery");
   for (const char* sub : {"Shapes", "Annotations", "Majority"}) {
     std::filesystem::create_directories(dir.path() / sub);
-    for (const auto& e : std::filesystem::directory_iterator(fixture() / sub))
-      std::filesystem::copy(e.path(), dir.path() / sub / e.path().filename());
+    for (const std::filesystem::path& e : alphadecomp::testing::entries_in(fixture() / sub))
+      std::filesystem::copy(e, dir.path() / sub / e.filename());
   }
   const std::string hostile = "<img src=x onerror=alert(1)>&\"'-1";
   for (const char* sub : {"Shapes", "Annotations", "Majority"})

@@ -153,6 +153,13 @@ TEST(ExactWithinAStep, OnlyStrictlyNearTheInterior) {
 
 const IRing kSquare{P(0, 0), P(10, 0), P(10, 10), P(0, 10)};
 
+// +1 strictly inside, 0 on the ring, -1 outside, as locate() answers.
+int locate_ring(const IRing& r, const IPoint& q) {
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (on_segment(r[i], r[(i + 1) % r.size()], q)) return 0;
+  return inside_ring(r, q) ? 1 : -1;
+}
+
 TEST(ExactRing, InsideOnAndOutside) {
   EXPECT_EQ(locate_ring(kSquare, P(5, 5)), 1);
   EXPECT_EQ(locate_ring(kSquare, P(10, 5)), 0);
@@ -377,7 +384,7 @@ TEST(ExactProperties, OnSegmentMatchesMeetingAPoint) {
 }
 
 TEST(ExactProperties, LocateRingMatchesUserCoordinateLocate) {
-  // Stars on a small lattice, where doubles are exact: the grid's locate_ring
+  // Stars on a small lattice, where doubles are exact: the grid's predicates
   // and the user-coordinate locate() (its on-segment test and its rounded
   // crossing) must agree on every lattice point.
   for (unsigned seed = 1; seed <= 40; ++seed) {

@@ -93,7 +93,7 @@ TEST(Explore, TauStopsAreTheConcavitiesPlusTheEnds) {
   for (const double c : {0.3, 0.1, 0.1, 0.05, 0.001}) {
     Feature f;
     f.concavity = c;
-    fs.features.push_back(f);
+    fs.minima.push_back(f);
   }
   EXPECT_EQ(tau_stops(fs, 0.002, 0.07, 48), (std::vector<double>{0.002, 0.05, 0.07, 0.1, 0.3}));
   // Capped: the largest concavities stay.

@@ -65,14 +65,14 @@ AlphaBridge edge_bridge(const Shape& s, int ea, double ta, int eb, double tb) {
 }
 
 const Feature* feature_at(const FeatureSet& fs, VertexRef v) {
-  for (const Feature& f : fs.features)
+  for (const Feature& f : fs.minima)
     if (f.vertex == v) return &f;
   return nullptr;
 }
 
 int feature_id(const FeatureSet& fs, VertexRef v) {
-  for (std::size_t i = 0; i < fs.features.size(); ++i)
-    if (fs.features[i].vertex == v) return static_cast<int>(i);
+  for (std::size_t i = 0; i < fs.minima.size(); ++i)
+    if (fs.minima[i].vertex == v) return static_cast<int>(i);
   return -1;
 }
 
@@ -83,9 +83,9 @@ std::string check_hierarchy(const Shape& shape, const PocketHierarchy& h, double
   std::ostringstream err;
   const auto& fs = h.features;
   const double D = shape.diameter;
-  for (std::size_t i = 1; i < fs.features.size(); ++i) {
-    const Feature& l = fs.features[i - 1];
-    const Feature& r = fs.features[i];
+  for (std::size_t i = 1; i < fs.minima.size(); ++i) {
+    const Feature& l = fs.minima[i - 1];
+    const Feature& r = fs.minima[i];
     if (l.concavity < r.concavity || (l.concavity == r.concavity && !(l.vertex < r.vertex)))
       return "features out of order at " + std::to_string(i);
   }
@@ -103,16 +103,16 @@ std::string check_hierarchy(const Shape& shape, const PocketHierarchy& h, double
       if (n.next >= 0 && h.pockets[s + 1][n.next].concavity + tol < n.concavity)
         err << "sample " << s << " node " << j << ": next-alpha parent shallower (Eq. 2)\n";
       if (n.feature >= 0) {
-        if (fs.features[n.feature].vertex != n.minimum) err << "node feature vertex mismatch\n";
-        if (!alive_at(fs.features[n.feature], fs.alphas[s])) err << "node points to a dead feature\n";
+        if (fs.minima[n.feature].vertex != n.minimum) err << "node feature vertex mismatch\n";
+        if (!alive_at(fs.minima[n.feature], fs.alphas[s])) err << "node points to a dead feature\n";
         auto& v = per_sample[s][n.feature];
         v = std::max(v, n.concavity);
       }
     }
     if (!err.str().empty()) return err.str();
   }
-  for (std::size_t f = 0; f < fs.features.size(); ++f) {
-    const Feature& feat = fs.features[f];
+  for (std::size_t f = 0; f < fs.minima.size(); ++f) {
+    const Feature& feat = fs.minima[f];
     double last = -1;
     for (std::size_t s = 0; s < h.pockets.size(); ++s) {
       if (!alive_at(feat, fs.alphas[s])) continue;
@@ -125,7 +125,7 @@ std::string check_hierarchy(const Shape& shape, const PocketHierarchy& h, double
       last = it->second;
     }
     if (std::abs(last - feat.concavity) > tol) return "feature " + std::to_string(f) + " concavity is not its last";
-    if (feat.parent >= 0 && !alive_at(fs.features[feat.parent], feat.alpha_death))
+    if (feat.parent >= 0 && !alive_at(fs.minima[feat.parent], feat.alpha_death))
       return "feature " + std::to_string(f) + " has a parent that is not alive at its death";
     if (feat.survives() && feat.parent != -1) return "survivor with a parent";
   }
@@ -150,8 +150,8 @@ TEST(Features, NotchInSquareHasOneFeatureAtNotchDepth) {
   const Shape s = make_shape(notch_ring());
   const auto h = pocket_hierarchy(s, {0.5}, {{vertex_bridge(s, 3, 5)}});
   EXPECT_EQ(check_hierarchy(s, h), "");
-  ASSERT_EQ(h.features.features.size(), 1u);
-  const Feature& f = h.features.features[0];
+  ASSERT_EQ(h.features.minima.size(), 1u);
+  const Feature& f = h.features.minima[0];
   EXPECT_EQ(f.vertex, (VertexRef{0, 4}));
   EXPECT_EQ(f.point, (Point{5, 6}));
   EXPECT_NEAR(f.concavity, 4.0 / s.diameter, 1e-12);
@@ -168,14 +168,14 @@ TEST(Features, NotchBridgeMovingOutwardDeepensOneSurvivor) {
       {edge_bridge(s, 3, 0.75, 4, 0.25)}, {edge_bridge(s, 3, 0.5, 4, 0.5)}, {vertex_bridge(s, 3, 5)}};
   const auto h = pocket_hierarchy(s, {0.1, 0.2, 0.4}, b);
   EXPECT_EQ(check_hierarchy(s, h), "");
-  ASSERT_EQ(h.features.features.size(), 1u);
+  ASSERT_EQ(h.features.minima.size(), 1u);
   EXPECT_NEAR(h.pockets[0][0].concavity * s.diameter, 1.0, 1e-12);
   EXPECT_NEAR(h.pockets[1][0].concavity * s.diameter, 2.0, 1e-12);
   EXPECT_NEAR(h.pockets[2][0].concavity * s.diameter, 4.0, 1e-12);
   EXPECT_EQ(h.pockets[0][0].next, 0);
   EXPECT_EQ(h.pockets[1][0].next, 0);
   EXPECT_EQ(h.pockets[2][0].next, -1);
-  const Feature& f = h.features.features[0];
+  const Feature& f = h.features.minima[0];
   EXPECT_EQ(f.vertex, (VertexRef{0, 4}));
   EXPECT_TRUE(f.survives());
   EXPECT_EQ(f.alpha_birth, 0.1);
@@ -190,7 +190,7 @@ TEST(Features, SourceNamesMayBeSwapped) {
   ASSERT_EQ(h.pockets[0].size(), 1u);
   EXPECT_NEAR(h.pockets[0][0].start, 3.5, 1e-12);
   EXPECT_NEAR(h.pockets[0][0].span, 1.0, 1e-12);
-  EXPECT_NEAR(h.features.features.at(0).concavity * s.diameter, 2.0, 1e-12);
+  EXPECT_NEAR(h.features.minima.at(0).concavity * s.diameter, 2.0, 1e-12);
 }
 
 TEST(Features, ElbowReflexVertexIsTheMinimumAtEveryAlpha) {
@@ -208,10 +208,10 @@ TEST(Features, ElbowReflexVertexIsTheMinimumAtEveryAlpha) {
     EXPECT_EQ(sample[0].minimum, (VertexRef{0, 3}));
     EXPECT_EQ(sample[0].feature, 0);
   }
-  ASSERT_EQ(h.features.features.size(), 1u);
-  EXPECT_TRUE(h.features.features[0].survives());
+  ASSERT_EQ(h.features.minima.size(), 1u);
+  EXPECT_TRUE(h.features.minima[0].survives());
   // At alpha = 1 the bridge is the hull edge (10,4)-(4,10): depth 6 / sqrt(2).
-  EXPECT_NEAR(h.features.features[0].concavity * s.diameter, 6 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(h.features.minima[0].concavity * s.diameter, 6 / std::sqrt(2.0), 1e-12);
 }
 
 TEST(Features, CombSlotsDieIntoTheDeepestSlot) {
@@ -221,20 +221,20 @@ TEST(Features, CombSlotsDieIntoTheDeepestSlot) {
   const auto h = pocket_hierarchy(s, {0.1, 0.5}, b);
   EXPECT_EQ(check_hierarchy(s, h), "");
   const auto& fs = h.features;
-  ASSERT_EQ(fs.features.size(), 3u);
+  ASSERT_EQ(fs.minima.size(), 3u);
   // Equal depths inside a slot, feet symmetric on its bridge: the corner
   // farther from P's centroid (6.85, 4.38) is the minimum.
-  EXPECT_EQ(fs.features[0].vertex, (VertexRef{0, 8}));
-  EXPECT_EQ(fs.features[1].vertex, (VertexRef{0, 4}));
-  EXPECT_EQ(fs.features[2].vertex, (VertexRef{0, 13}));
-  EXPECT_NEAR(fs.features[0].concavity * s.diameter, 8, 1e-12);
-  EXPECT_NEAR(fs.features[1].concavity * s.diameter, 6, 1e-12);
-  EXPECT_NEAR(fs.features[2].concavity * s.diameter, 4, 1e-12);
-  EXPECT_TRUE(fs.features[0].survives());
+  EXPECT_EQ(fs.minima[0].vertex, (VertexRef{0, 8}));
+  EXPECT_EQ(fs.minima[1].vertex, (VertexRef{0, 4}));
+  EXPECT_EQ(fs.minima[2].vertex, (VertexRef{0, 13}));
+  EXPECT_NEAR(fs.minima[0].concavity * s.diameter, 8, 1e-12);
+  EXPECT_NEAR(fs.minima[1].concavity * s.diameter, 6, 1e-12);
+  EXPECT_NEAR(fs.minima[2].concavity * s.diameter, 4, 1e-12);
+  EXPECT_TRUE(fs.minima[0].survives());
   for (int i : {1, 2}) {
-    EXPECT_EQ(fs.features[i].alpha_death, 0.5);
-    EXPECT_EQ(fs.features[i].parent, feature_id(fs, {0, 8}));
-    EXPECT_EQ(fs.features[i].alpha_birth, 0.1);
+    EXPECT_EQ(fs.minima[i].alpha_death, 0.5);
+    EXPECT_EQ(fs.minima[i].parent, feature_id(fs, {0, 8}));
+    EXPECT_EQ(fs.minima[i].alpha_birth, 0.1);
   }
   for (const PocketNode& n : h.pockets[0]) EXPECT_EQ(n.next, 0);
   EXPECT_EQ(h.pockets[1][0].minimum, (VertexRef{0, 8}));
@@ -257,8 +257,8 @@ TEST(Features, NestedPocketsWithinOneAlpha) {
   EXPECT_EQ(nodes[0].minimum, (VertexRef{0, 8}));
   EXPECT_EQ(nodes[0].feature, nodes[2].feature);
   // Every slot minimum is a pocket minimum at the last sample.
-  EXPECT_EQ(h.features.features.size(), 3u);
-  for (const Feature& f : h.features.features) EXPECT_TRUE(f.survives());
+  EXPECT_EQ(h.features.minima.size(), 3u);
+  for (const Feature& f : h.features.minima) EXPECT_TRUE(f.survives());
 }
 
 TEST(Features, PocketContainedInNothingDiesWithoutParent) {
@@ -268,7 +268,7 @@ TEST(Features, PocketContainedInNothingDiesWithoutParent) {
   const auto h = pocket_hierarchy(s, {0.1, 0.5}, b);
   EXPECT_EQ(check_hierarchy(s, h), "");
   const auto& fs = h.features;
-  ASSERT_EQ(fs.features.size(), 3u);
+  ASSERT_EQ(fs.minima.size(), 3u);
   EXPECT_TRUE(feature_at(fs, {0, 8})->survives());
   for (VertexRef v : {VertexRef{0, 4}, VertexRef{0, 13}}) {
     const Feature* f = feature_at(fs, v);
@@ -295,13 +295,13 @@ TEST(Features, EquationTwoByHand) {
     const PocketNode& bay = h->pockets.back()[0];
     EXPECT_EQ(bay.minimum, (VertexRef{0, 6}));
     EXPECT_NEAR(bay.concavity, expect, 1e-12);
-    ASSERT_EQ(h->features.features.size(), 1u);
-    EXPECT_NEAR(h->features.features[0].concavity, expect, 1e-12);
-    EXPECT_TRUE(h->features.features[0].survives());
+    ASSERT_EQ(h->features.minima.size(), 1u);
+    EXPECT_NEAR(h->features.minima[0].concavity, expect, 1e-12);
+    EXPECT_TRUE(h->features.minima[0].survives());
   }
   EXPECT_NEAR(within.pockets[0][1].concavity * s.diameter, std::sqrt(13.0), 1e-12);
   EXPECT_EQ(within.pockets[0][1].parent, 0);
-  EXPECT_EQ(across.features.features[0].alpha_birth, 0.1);
+  EXPECT_EQ(across.features.minima[0].alpha_birth, 0.1);
   // Without the notch bridge the bay is measured by Eq. 1: straight distance 9.
   const auto alone = pocket_hierarchy(s, {0.3}, {{vertex_bridge(s, 3, 9)}});
   EXPECT_NEAR(alone.pockets[0][0].concavity * s.diameter, 9.0, 1e-12);
@@ -330,8 +330,8 @@ TEST(Features, TiedMinimaContinueByTheLongerPath) {
     const auto across = pocket_hierarchy(s, {0.1, 0.3}, {{vertex_bridge(s, 5, 8)}, {vertex_bridge(s, 3, 10)}});
     for (const auto* h : {&within, &across}) {
       EXPECT_EQ(check_hierarchy(s, *h), "");
-      ASSERT_EQ(h->features.features.size(), 1u);
-      const Feature& f = h->features.features[0];
+      ASSERT_EQ(h->features.minima.size(), 1u);
+      const Feature& f = h->features.minima[0];
       EXPECT_EQ(f.point, c.deepest);
       EXPECT_NEAR(f.concavity, expect, 1e-12);
       EXPECT_TRUE(f.survives());
@@ -358,10 +358,10 @@ TEST(Features, EqualConcavitiesAreOrderedByVertex) {
   // Two identical notches.
   const Shape s = make_shape({{0, 0}, {20, 0}, {20, 10}, {16, 10}, {15, 6}, {14, 10}, {6, 10}, {5, 6}, {4, 10}, {0, 10}});
   const auto fs = pocket_hierarchy(s, {0.2}, {{vertex_bridge(s, 6, 8), vertex_bridge(s, 3, 5)}}).features;
-  ASSERT_EQ(fs.features.size(), 2u);
-  EXPECT_EQ(fs.features[0].vertex, (VertexRef{0, 4}));
-  EXPECT_EQ(fs.features[1].vertex, (VertexRef{0, 7}));
-  EXPECT_EQ(fs.features[0].concavity, fs.features[1].concavity);
+  ASSERT_EQ(fs.minima.size(), 2u);
+  EXPECT_EQ(fs.minima[0].vertex, (VertexRef{0, 4}));
+  EXPECT_EQ(fs.minima[1].vertex, (VertexRef{0, 7}));
+  EXPECT_EQ(fs.minima[0].concavity, fs.minima[1].concavity);
 }
 
 TEST(Features, DegenerateBridgesAreLeftOut) {
@@ -384,7 +384,7 @@ TEST(Features, HierarchyInputsAreChecked) {
   off.pocket.boundary = 1;
   EXPECT_THROW(pocket_hierarchy(s, {0.1}, {{off}}), GeometryError);
   const auto empty = pocket_hierarchy(s, {0.1}, {{}});
-  EXPECT_TRUE(empty.features.features.empty());
+  EXPECT_TRUE(empty.features.minima.empty());
   EXPECT_EQ(empty.features.in_pocket[0], std::vector<char>(7, 0));
 }
 
@@ -441,11 +441,11 @@ TEST(FeaturesEngine, NotchInSquare) {
     const auto h = pocket_hierarchy(s, o);
     EXPECT_EQ(check_hierarchy(s, h), "");
     const FeatureSet& fs = h.features;
-    ASSERT_EQ(fs.features.size(), 1u);
-    EXPECT_EQ(fs.features[0].vertex, (VertexRef{0, 4}));
-    EXPECT_TRUE(fs.features[0].survives());
+    ASSERT_EQ(fs.minima.size(), 1u);
+    EXPECT_EQ(fs.minima[0].vertex, (VertexRef{0, 4}));
+    EXPECT_TRUE(fs.minima[0].survives());
     // At alpha = 1 the circle rests on the notch's lips.
-    EXPECT_NEAR(fs.features[0].concavity, 4.0 / s.diameter, 1e-9);
+    EXPECT_NEAR(fs.minima[0].concavity, 4.0 / s.diameter, 1e-9);
     EXPECT_EQ(fs.in_pocket[0], (std::vector<char>{0, 0, 0, 0, 1, 0, 0}));
   }
 }
@@ -460,10 +460,10 @@ TEST(FeaturesEngine, ElbowReflexVertexSurvivesAtEveryAlpha) {
     ASSERT_EQ(sample.size(), 1u);
     EXPECT_EQ(sample[0].minimum, (VertexRef{0, 3}));
   }
-  ASSERT_EQ(h.features.features.size(), 1u);
-  EXPECT_TRUE(h.features.features[0].survives());
-  EXPECT_EQ(h.features.features[0].alpha_birth, 0.05);
-  EXPECT_NEAR(h.features.features[0].concavity * s.diameter, 6 / std::sqrt(2.0), 1e-9);
+  ASSERT_EQ(h.features.minima.size(), 1u);
+  EXPECT_TRUE(h.features.minima[0].survives());
+  EXPECT_EQ(h.features.minima[0].alpha_birth, 0.05);
+  EXPECT_NEAR(h.features.minima[0].concavity * s.diameter, 6 / std::sqrt(2.0), 1e-9);
 }
 
 TEST(FeaturesEngine, ContinuousModeSamplesEveryCriticalInterval) {
@@ -486,12 +486,12 @@ TEST(FeaturesEngine, ContinuousModeSamplesEveryCriticalInterval) {
   // Each slot's two reflex corners start as separate pockets. The teeth end
   // on one line, so every slot keeps its own lip-to-lip bridge up to alpha_max
   // and one corner per slot survives; the deepest slot's is at least 8 deep.
-  EXPECT_EQ(h.features.features.size(), 6u);
-  const Feature& top = h.features.features.at(0);
+  EXPECT_EQ(h.features.minima.size(), 6u);
+  const Feature& top = h.features.minima.at(0);
   EXPECT_TRUE(top.vertex == (VertexRef{0, 8}) || top.vertex == (VertexRef{0, 9}));
   EXPECT_TRUE(top.survives());
   EXPECT_GE(top.concavity * s.diameter, 8 - 1e-9);
-  EXPECT_EQ(std::count_if(h.features.features.begin(), h.features.features.end(),
+  EXPECT_EQ(std::count_if(h.features.minima.begin(), h.features.minima.end(),
                           [](const Feature& f) { return f.survives(); }),
             3);
 }
@@ -509,8 +509,8 @@ TEST(FeaturesEngine, HoleMinimaDieWhenTheHoleFills) {
   const auto h = pocket_hierarchy(s, o);
   EXPECT_EQ(check_hierarchy(s, h), "");
   const auto& fs = h.features;
-  ASSERT_EQ(fs.features.size(), 4u);
-  for (const Feature& f : fs.features) {
+  ASSERT_EQ(fs.minima.size(), 4u);
+  for (const Feature& f : fs.minima) {
     EXPECT_EQ(f.vertex.boundary, 1);
     EXPECT_EQ(f.alpha_birth, 0.05);
     EXPECT_EQ(f.alpha_death, 0.2);
@@ -542,8 +542,8 @@ TEST(FeaturesMpeg7, SurvivorConcavityNeverDecreases) {
     const Shape s = mpeg7_shape(f);
     const auto h = pocket_hierarchy(s, FeatureOptions{});
     ASSERT_EQ(check_hierarchy(s, h, 1e-12), "") << f;
-    ASSERT_FALSE(h.features.features.empty()) << f;
-    EXPECT_TRUE(std::any_of(h.features.features.begin(), h.features.features.end(),
+    ASSERT_FALSE(h.features.minima.empty()) << f;
+    EXPECT_TRUE(std::any_of(h.features.minima.begin(), h.features.minima.end(),
                             [](const Feature& x) { return x.survives(); }))
         << f;
   }
@@ -570,7 +570,7 @@ TEST(FeaturesMpeg7, NextAlphaParentsAgreeWithTheMedialAxis) {
 
 std::set<VertexRef> survivors(const FeatureSet& fs) {
   std::set<VertexRef> out;
-  for (const Feature& f : fs.features)
+  for (const Feature& f : fs.minima)
     if (f.survives()) out.insert(f.vertex);
   return out;
 }

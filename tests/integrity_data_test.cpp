@@ -16,16 +16,9 @@
 
 using namespace alphadecomp;
 namespace fs = std::filesystem;
+using alphadecomp::testing::files_under;
 
 namespace {
-
-std::vector<fs::path> files_under(const fs::path& dir, const std::string& ext) {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file() && e.path().extension() == ext) out.push_back(e.path());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 // The components' area over every piece of every polygon of the file.
 double components_area(const PolygonSet& polygons) {

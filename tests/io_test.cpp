@@ -146,9 +146,7 @@ TEST(IoWriters, AtomicWriteReplacesAndLeavesNoTemporaryFile) {
   write_file_atomic(p.string(), "first");
   write_file_atomic(p.string(), "second, longer");
   EXPECT_EQ(slurp(p), "second, longer");
-  std::size_t entries = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
-  EXPECT_EQ(entries, 1u);
+  EXPECT_EQ(testing::entries_in(dir.path()).size(), 1u);
 }
 
 TEST(IoWriters, AtomicWriteFailsWithInputError) {
@@ -162,9 +160,7 @@ TEST(IoWriters, AtomicWriteFailsWithInputError) {
   // A directory in the way: rename fails and the temporary file is removed.
   fs::create_directories(dir.path() / "dir" / "inner");
   EXPECT_THROW(write_file_atomic((dir.path() / "dir").string(), "x"), InputError);
-  std::size_t entries = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
-  EXPECT_EQ(entries, 1u);
+  EXPECT_EQ(testing::entries_in(dir.path()).size(), 1u);
 }
 
 TEST(IoWriters, SaveRejectsUnknownExtension) {
@@ -183,9 +179,7 @@ TEST(IoOutputs, AFailingOutputLeavesEveryOtherTargetAsItWas) {
                InputError);
   EXPECT_EQ(slurp(json), "old");
   // Nothing left but the old file: no temporary file, no backup.
-  std::size_t entries = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
-  EXPECT_EQ(entries, 1u);
+  EXPECT_EQ(testing::entries_in(dir.path()).size(), 1u);
   // A folder in the way of the second output: the first is not written either.
   fs::remove(json);
   fs::create_directories(dir.path() / "pic.svg");
@@ -551,7 +545,7 @@ TEST(IoBadFiles, TableListsEveryFileInTheFolder) {
   std::set<std::string> listed;
   for (const BadFile& b : kBadFiles) EXPECT_TRUE(listed.insert(b.file).second) << "listed twice: " << b.file;
   std::set<std::string> present;
-  for (const auto& e : fs::directory_iterator(test_data() / "bad")) present.insert(e.path().filename().string());
+  for (const fs::path& e : testing::entries_in(test_data() / "bad")) present.insert(e.filename().string());
   EXPECT_EQ(listed, present);
   EXPECT_GE(present.size(), 24u);
 }

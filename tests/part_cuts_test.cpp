@@ -17,6 +17,7 @@ namespace alphadecomp {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::files_in;
 
 Shape shape_of(Ring outer) { return normalize(Polygon{std::move(outer), {}}); }
 
@@ -39,9 +40,9 @@ FeatureSet minima(const Shape& s, const std::vector<std::pair<Point, double>>& l
     feature.vertex = vertex_at(s, at);
     feature.point = at;
     feature.concavity = c;
-    f.features.push_back(feature);
+    f.minima.push_back(feature);
   }
-  std::sort(f.features.begin(), f.features.end(),
+  std::sort(f.minima.begin(), f.minima.end(),
             [](const Feature& a, const Feature& b) { return a.concavity > b.concavity; });
   return f;
 }
@@ -242,7 +243,7 @@ TEST(PartCuts, RandomStarsPassTheCheckerAndAreDeterministic) {
     const Decomposition d = decompose(s, f, o);
     EXPECT_EQ(check(s, f, d, o), "") << "seed " << seed;
     FeatureSet reversed = f;
-    std::reverse(reversed.features.begin(), reversed.features.end());
+    std::reverse(reversed.minima.begin(), reversed.minima.end());
     const Decomposition again = decompose(s, reversed, o);
     ASSERT_EQ(again.cuts.size(), d.cuts.size()) << "seed " << seed;
     for (std::size_t i = 0; i < d.cuts.size(); ++i) {
@@ -264,14 +265,6 @@ void natural_on(const std::vector<fs::path>& files) {
     for (const Polygon& c : r.decomposition.components) total += area(c);
     EXPECT_NEAR(total, area(s.polygon), 1e-9 * area(s.polygon)) << f;
   }
-}
-
-std::vector<fs::path> files_in(const fs::path& dir, const std::string& ext) {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_regular_file() && e.path().extension() == ext) out.push_back(e.path());
-  std::sort(out.begin(), out.end());
-  return out;
 }
 
 TEST(NaturalPresetData, EveryShapeOfTheHumanDecompositionSplit) {

@@ -40,7 +40,7 @@ FeatureSet minimum_at(const Shape& s, Point at, double concavity, const std::vec
   feature.vertex = vertex_at(s, at);
   feature.point = at;
   feature.concavity = concavity;
-  f.features.push_back(feature);
+  f.minima.push_back(feature);
   return f;
 }
 

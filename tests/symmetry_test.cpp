@@ -30,7 +30,7 @@ Signature signature(const Polygon& p) {
   const Result r = decompose(normalize(p));
   Signature s;
   s.components = r.decomposition.components.size();
-  for (const Feature& f : r.features.features) s.concavities.push_back(f.concavity);
+  for (const Feature& f : r.features.minima) s.concavities.push_back(f.concavity);
   std::sort(s.concavities.rbegin(), s.concavities.rend());
   return s;
 }
@@ -143,10 +143,7 @@ TEST(SymmetryData, AppleOneRotatedBy33DegreesKeepsThreeComponents) {
 
 TEST(SymmetryData, Mpeg7TracingsKeepCountsAndConcavities) {
   ALPHADECOMP_REQUIRE_DATA("mpeg7-tracings");
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(data_path_))
-    if (e.path().extension() == ".poly") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  const std::vector<std::filesystem::path> files = testing::files_in(data_path_, ".poly");
   ASSERT_EQ(files.size(), 100u);
   for (const auto& f : files) EXPECT_EQ(differences_under_symmetries(load(f.string()).at(0)), "") << f.filename();
 }

@@ -33,10 +33,11 @@ inline std::filesystem::path test_data() { return ALPHADECOMP_TEST_DATA; }
 
 namespace detail {
 template <class Iterator>
-std::vector<std::filesystem::path> sorted_files(const std::filesystem::path& dir, const std::string& ext) {
+std::vector<std::filesystem::path> sorted_entries(const std::filesystem::path& dir, const std::string& ext,
+                                                  bool files_only) {
   std::vector<std::filesystem::path> out;
   for (const auto& e : Iterator(dir))
-    if (e.is_regular_file() && (ext.empty() || e.path().extension() == ext)) out.push_back(e.path());
+    if ((!files_only || e.is_regular_file()) && (ext.empty() || e.path().extension() == ext)) out.push_back(e.path());
   // Sorted, because directory order differs between file systems and a test's
   // order (and its sample of every n-th file) must not.
   std::sort(out.begin(), out.end());
@@ -47,12 +48,23 @@ std::vector<std::filesystem::path> sorted_files(const std::filesystem::path& dir
 // The regular files directly in `dir` whose name ends in `ext` (all when `ext`
 // is empty), sorted.
 inline std::vector<std::filesystem::path> files_in(const std::filesystem::path& dir, const std::string& ext = "") {
-  return detail::sorted_files<std::filesystem::directory_iterator>(dir, ext);
+  return detail::sorted_entries<std::filesystem::directory_iterator>(dir, ext, true);
 }
 
 // The same, in `dir` and all its subfolders.
 inline std::vector<std::filesystem::path> files_under(const std::filesystem::path& dir, const std::string& ext = "") {
-  return detail::sorted_files<std::filesystem::recursive_directory_iterator>(dir, ext);
+  return detail::sorted_entries<std::filesystem::recursive_directory_iterator>(dir, ext, true);
+}
+
+// Every entry directly in `dir`, files, folders and others alike, sorted:
+// what a test that no stray file is left behind counts.
+inline std::vector<std::filesystem::path> entries_in(const std::filesystem::path& dir) {
+  return detail::sorted_entries<std::filesystem::directory_iterator>(dir, "", false);
+}
+
+// The same, in `dir` and all its subfolders.
+inline std::vector<std::filesystem::path> entries_under(const std::filesystem::path& dir) {
+  return detail::sorted_entries<std::filesystem::recursive_directory_iterator>(dir, "", false);
 }
 
 // A star of n vertices at radii drawn uniformly from [r0, r1]: simple, and

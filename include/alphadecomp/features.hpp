@@ -37,7 +37,7 @@ struct FeatureOptions {
 
 struct FeatureSet {
   std::vector<double> alphas;     // the samples actually used
-  std::vector<Feature> features;  // by concavity, descending; ties by vertex
+  std::vector<Feature> minima;    // the pocket minima, by concavity descending; ties by vertex
   // in_pocket[k][i]: vertex i of boundary k lies strictly inside some pocket
   // at some sample. P~ keeps the vertices where this is false, plus the minima.
   std::vector<std::vector<char>> in_pocket;

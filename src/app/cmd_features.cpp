@@ -33,7 +33,7 @@ void add_features(CLI::App& app, Action& action) {
       // The barcode of every piece's minima, one bar each.
       FeatureSet all = fs.front();
       for (std::size_t k = 1; k < fs.size(); ++k)
-        all.features.insert(all.features.end(), fs[k].features.begin(), fs[k].features.end());
+        all.minima.insert(all.minima.end(), fs[k].minima.begin(), fs[k].minima.end());
       const std::string plot = args->plot.empty() ? "" : persistence_svg(all, args->tau);
       write_all({{args->out, json}, {args->svg, svg}, {args->plot, plot}});
       return 0;

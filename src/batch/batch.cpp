@@ -290,7 +290,7 @@ ShapeOutcome run_shape(const BatchInput& input, const BatchOptions& options) {
       o.holes += shape.polygon.holes.size();
       o.components += r.decomposition.components.size();
       o.cuts += r.decomposition.cuts.size();
-      for (const Feature& f : r.features.features) o.intolerable += f.concavity > options.options.decompose.tau ? 1 : 0;
+      for (const Feature& f : r.features.minima) o.intolerable += f.concavity > options.options.decompose.tau ? 1 : 0;
       pieces.push_back({shape, std::move(r.features), std::move(r.decomposition)});
     }
     ReportOptions ro;

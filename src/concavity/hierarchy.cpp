@@ -525,7 +525,7 @@ void publish(const Shape& shape, const std::vector<Record>& records, PocketHiera
   });
   std::vector<int> id(records.size());
   for (std::size_t i = 0; i < order.size(); ++i) id[order[i]] = static_cast<int>(i);
-  auto& features = out.features.features;
+  auto& features = out.features.minima;
   for (int r : order) {
     const Record& rec = records[r];
     Feature f;

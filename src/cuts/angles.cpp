@@ -53,8 +53,8 @@ bool splits_into_non_reflex(const Corner& c, const std::vector<IVec>& sorted_dir
 }
 
 FeatureIndex::FeatureIndex(const FeatureSet& features) : features_(&features) {
-  for (std::size_t i = 0; i < features.features.size(); ++i)
-    index_.emplace(features.features[i].vertex, static_cast<int>(i));
+  for (std::size_t i = 0; i < features.minima.size(); ++i)
+    index_.emplace(features.minima[i].vertex, static_cast<int>(i));
 }
 
 int FeatureIndex::at(VertexRef v) const {
@@ -64,7 +64,7 @@ int FeatureIndex::at(VertexRef v) const {
 
 double FeatureIndex::concavity(VertexRef v) const {
   const int i = at(v);
-  return i < 0 ? 0.0 : features_->features[static_cast<std::size_t>(i)].concavity;
+  return i < 0 ? 0.0 : features_->minima[static_cast<std::size_t>(i)].concavity;
 }
 
 }  // namespace detail

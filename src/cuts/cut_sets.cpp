@@ -45,7 +45,7 @@ std::vector<std::pair<int, int>> conflicting_cut_sets(const std::vector<Cut>& di
 
 CutProblem cut_problem(const Shape& shape, const FeatureSet& features, const std::vector<Cut>& kept, double tau) {
   CutProblem problem;
-  for (const Feature& f : features.features)
+  for (const Feature& f : features.minima)
     if (f.concavity > tau && detail::corner(shape, f.vertex).reflex()) problem.intolerable.push_back(f.vertex);
   std::sort(problem.intolerable.begin(), problem.intolerable.end());
   problem.intolerable.erase(std::unique(problem.intolerable.begin(), problem.intolerable.end()),

@@ -12,9 +12,9 @@ namespace {
 // One of the two features lies on the other's parent chain, i.e. both minima
 // sit in one subtree of the pocket hierarchy.
 bool same_subtree(const FeatureSet& features, int a, int b) {
-  const int n = static_cast<int>(features.features.size());
+  const int n = static_cast<int>(features.minima.size());
   auto on_chain = [&](int from, int target) {
-    for (int f = from, steps = 0; f >= 0 && steps <= n; f = features.features[static_cast<std::size_t>(f)].parent, ++steps)
+    for (int f = from, steps = 0; f >= 0 && steps <= n; f = features.minima[static_cast<std::size_t>(f)].parent, ++steps)
       if (f == target) return true;
     return false;
   };
@@ -88,7 +88,7 @@ Rejection early_rejection(const Shape& shape, const FeatureSet& features, const 
                           double tau) {
   const detail::FeatureIndex index(features);
   const detail::InvariantOrder order(shape);
-  auto intolerable = [&](int f) { return f >= 0 && features.features[static_cast<std::size_t>(f)].concavity > tau; };
+  auto intolerable = [&](int f) { return f >= 0 && features.minima[static_cast<std::size_t>(f)].concavity > tau; };
   Rejection r;
   std::vector<char> keep(cuts.size(), 0);
   // Per minimum: its surviving diagonals to minima and to outside vertices.

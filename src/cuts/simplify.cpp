@@ -19,13 +19,13 @@ void check_feature_set(const Polygon& p, const FeatureSet& features) {
     if (in_pocket[k].size() != p.boundary(k).size())
       throw InputError("feature set pocket flags of boundary " + std::to_string(k) + " do not match its size");
   }
-  for (const Feature& f : features.features) {
+  for (const Feature& f : features.minima) {
     const bool ok = f.vertex.boundary >= 0 && static_cast<std::size_t>(f.vertex.boundary) < p.boundary_count() &&
                     f.vertex.index >= 0 &&
                     static_cast<std::size_t>(f.vertex.index) < p.boundary(static_cast<std::size_t>(f.vertex.boundary)).size();
     if (!ok) throw InputError("pocket minimum outside P", {}, 0, f.vertex.index);
     if (!std::isfinite(f.concavity) || f.concavity < 0) throw InputError("pocket minimum with invalid concavity");
-    if (f.parent < -1 || f.parent >= static_cast<int>(features.features.size()))
+    if (f.parent < -1 || f.parent >= static_cast<int>(features.minima.size()))
       throw InputError("pocket minimum with a parent that does not exist");
   }
 }
@@ -91,7 +91,7 @@ SimplifiedPolygon simplified_polygon(const Shape& shape, const FeatureSet& featu
     if (!features.in_pocket.empty())
       for (std::size_t i = 0; i < keep[k].size(); ++i) keep[k][i] = features.in_pocket[k][i] ? 0 : 1;
   }
-  for (const Feature& f : features.features)
+  for (const Feature& f : features.minima)
     keep[static_cast<std::size_t>(f.vertex.boundary)][static_cast<std::size_t>(f.vertex.index)] = 1;
   SimplifiedPolygon s;
   s.rings.resize(p.boundary_count());

@@ -259,8 +259,9 @@ std::string check_touching(const IPolygon& g, const std::string& label, const Co
 }
 
 // Each hole's first vertex lies inside the outer ring and in no other hole:
-// locate_ring() and inside_ring() on the rings whose edges a ray from it
-// crosses (through the component's edge index), the first offender in order.
+// on_segment() and inside_ring()'s crossing count on the rings whose edges a
+// ray from it crosses (through the component's edge index), the first
+// offender in order.
 std::string check_holes_inside(const IPolygon& g, const detail::EdgeIndex& index, const std::string& label) {
   std::vector<Box> boxes;
   for (const IRing& h : g.holes) boxes.push_back(box_of(h));
@@ -573,8 +574,8 @@ std::string check_minima(const Context& c, const FeatureSet& features, const Dec
   std::string first;
   int unresolved = 0;
   const Visits visits = visits_of(grids);
-  for (std::size_t i = 0; i < features.features.size(); ++i) {
-    const Feature& f = features.features[i];
+  for (std::size_t i = 0; i < features.minima.size(); ++i) {
+    const Feature& f = features.minima[i];
     if (!(f.concavity > options.tau)) continue;
     if (!c.has(f.vertex)) return "feature " + std::to_string(i) + " names vertex " + name(f.vertex) + ", which P does not have";
     const IPoint v = c.pos(f.vertex);

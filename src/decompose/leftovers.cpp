@@ -34,7 +34,7 @@ Cut oriented(Cut c) {
 std::vector<VertexRef> still_reflex(const Shape& shape, const FeatureSet& features, const CutProblem& problem,
                                     const std::vector<Cut>& cuts) {
   std::vector<VertexRef> out;
-  for (const Feature& f : features.features) {
+  for (const Feature& f : features.minima) {
     const VertexRef v = f.vertex;
     if (!std::binary_search(problem.intolerable.begin(), problem.intolerable.end(), v)) continue;
     if (std::find(out.begin(), out.end(), v) != out.end() || resolves(shape, v, cuts)) continue;

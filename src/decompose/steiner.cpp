@@ -697,7 +697,7 @@ std::string refined_view(const Shape& shape, const FeatureSet& features, const P
   out = shape;
   out.polygon = refined;
   out_features = features;
-  for (Feature& f : out_features.features) {
+  for (Feature& f : out_features.minima) {
     const auto k = static_cast<std::size_t>(f.vertex.boundary);
     if (k >= index.size() || f.vertex.index < 0 || static_cast<std::size_t>(f.vertex.index) >= index[k].size())
       return "a pocket minimum names a vertex that P does not have";

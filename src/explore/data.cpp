@@ -31,7 +31,7 @@ std::vector<std::size_t> view_indices(std::size_t samples, int max_views) {
 }
 
 int count_intolerable(const FeatureSet& features, double tau) {
-  return static_cast<int>(std::count_if(features.features.begin(), features.features.end(),
+  return static_cast<int>(std::count_if(features.minima.begin(), features.minima.end(),
                                         [tau](const Feature& f) { return f.concavity > tau; }));
 }
 
@@ -79,7 +79,7 @@ std::vector<double> tau_stops(const FeatureSet& features, double tau_min, double
   if (!std::isfinite(tau_min) || tau_min < 0) throw InputError("tau_min must be a finite number >= 0");
   if (!std::isfinite(initial) || initial < 0) throw InputError("tau must be a finite number >= 0");
   std::vector<double> concavities;
-  for (const Feature& f : features.features)
+  for (const Feature& f : features.minima)
     if (f.concavity >= tau_min) concavities.push_back(f.concavity);
   std::sort(concavities.begin(), concavities.end(), std::greater<>());
   concavities.erase(std::unique(concavities.begin(), concavities.end()), concavities.end());

@@ -142,7 +142,7 @@ json rings_json(const Shape& shape) {
 
 json features_json(const FeatureSet& fs) {
   json out = json::array();
-  for (const Feature& f : fs.features) {
+  for (const Feature& f : fs.minima) {
     out.push_back({f.vertex.boundary, f.vertex.index, f.concavity, f.alpha_birth,
                    f.survives() ? json(nullptr) : json(f.alpha_death), f.parent});
   }

@@ -144,15 +144,6 @@ inline bool inside_ring(const IRing& r, const IPoint& q) {
   return inside;
 }
 
-// +1 strictly inside, 0 on the ring, -1 outside.
-inline int locate_ring(const IRing& r, const IPoint& q) {
-  const std::size_t n = r.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (on_segment(r[i], r[(i + 1) % n], q)) return 0;
-  }
-  return inside_ring(r, q) ? 1 : -1;
-}
-
 // Twice the signed area of a ring (positive: counter-clockwise). 128 bits:
 // the partial sums of a long spiky ring can exceed 2^63.
 inline i128 twice_area(const IRing& r) {

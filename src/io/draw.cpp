@@ -41,7 +41,7 @@ SvgBounds bounds_with_minima(const std::vector<Drawn>& pieces) {
   SvgBounds b;
   for (const Drawn& d : pieces) {
     b.extend(d.shape->polygon);
-    for (const Feature& f : d.features->features) b.extend(Circle{f.point, dot_radius(*d.shape, f)});
+    for (const Feature& f : d.features->minima) b.extend(Circle{f.point, dot_radius(*d.shape, f)});
   }
   return b;
 }
@@ -51,7 +51,7 @@ void draw_minima(SvgCanvas& canvas, const std::vector<Drawn>& pieces, double tau
   std::vector<double> strong_r, weak_r;
   const double floor = 1.5 / canvas.scale();  // visible at any size
   for (const Drawn& d : pieces) {
-    for (const Feature& f : d.features->features) {
+    for (const Feature& f : d.features->minima) {
       const double r = std::max(floor, dot_radius(*d.shape, f));
       (f.concavity > tau ? strong : weak).push_back(f.point);
       (f.concavity > tau ? strong_r : weak_r).push_back(r);
@@ -192,7 +192,7 @@ std::string persistence_svg(const FeatureSet& features, double tau, double width
   const double lo = std::log(features.alphas.front());
   const double hi = std::log(features.alphas.back());
   const double span = hi > lo ? hi - lo : 1;
-  const std::size_t rows = std::max<std::size_t>(features.features.size(), 1);
+  const std::size_t rows = std::max<std::size_t>(features.minima.size(), 1);
   const double row = 0.025;
   const double label_w = 0.18;
   SvgBounds b;
@@ -212,8 +212,8 @@ std::string persistence_svg(const FeatureSet& features, double tau, double width
   canvas.text({1, base - 1.3 * row}, label("%g", features.alphas.back()), 10, SvgCanvas::text_style(),
               TextAnchor::End);
   canvas.layer("bars");
-  for (std::size_t i = 0; i < features.features.size(); ++i) {
-    const Feature& f = features.features[i];
+  for (std::size_t i = 0; i < features.minima.size(); ++i) {
+    const Feature& f = features.minima[i];
     const double y = -(static_cast<double>(i) + 0.5) * row;
     const double x0 = x_of(f.alpha_birth);
     const double x1 = f.survives() ? 1.0 : x_of(f.alpha_death);

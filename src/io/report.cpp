@@ -61,8 +61,8 @@ void source(JsonOut& w, const Source& s) {
 
 void minima(JsonOut& w, const FeatureSet& features, double tau) {
   w.begin_array();
-  for (std::size_t i = 0; i < features.features.size(); ++i) {
-    const Feature& f = features.features[i];
+  for (std::size_t i = 0; i < features.minima.size(); ++i) {
+    const Feature& f = features.minima[i];
     w.begin_object().key("alpha_birth").value(f.alpha_birth).key("alpha_death");
     // JSON has no infinity: a survivor's death is null.
     if (std::isfinite(f.alpha_death)) w.value(f.alpha_death);
@@ -196,7 +196,7 @@ std::string decomposition_text(const std::string& input, const Shape& shape, con
                                const Timings& timing, const ReportOptions& options) {
   JsonOut w = writer(options);
   // About 70 bytes a coordinate pair and 400 a pocket minimum, indented.
-  w.reserve(70 * (shape.polygon.vertex_count() + 2 * d.cuts.size()) + 400 * features.features.size() + 4096);
+  w.reserve(70 * (shape.polygon.vertex_count() + 2 * d.cuts.size()) + 400 * features.minima.size() + 4096);
   w.begin_object().key("components").begin_array();
   for (const Polygon& c : d.components) polygon(w, c);
   w.end_array().key("cuts").begin_array();
@@ -458,7 +458,7 @@ std::string features_json(const std::string& input, const std::vector<Shape>& pi
       append_tagged(list, one["pocket_minima"], k, list.size(), true);
       json e = piece_object(pieces[k]);
       e["alphas"] = features[k].alphas;
-      e["pocket_minima"] = features[k].features.size();
+      e["pocket_minima"] = features[k].minima.size();
       per.push_back(std::move(e));
     }
     j["pocket_minima"] = std::move(list);
@@ -492,7 +492,7 @@ std::string decomposition_json(const std::string& input, const std::vector<Piece
       add_stats(stats, one["stats"]);
       json e = piece_object(p.shape);
       e["alphas"] = p.features.alphas;
-      e["pocket_minima"] = p.features.features.size();
+      e["pocket_minima"] = p.features.minima.size();
       e["cuts"] = p.decomposition.cuts.size();
       e["components"] = p.decomposition.components.size();
       e["stats"] = one["stats"];

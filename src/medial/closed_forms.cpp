@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "alphadecomp/errors.hpp"
+#include "geometry/exact.hpp"
 #include "medial/axis.hpp"
 
 namespace alphadecomp::medial {
@@ -70,7 +71,7 @@ void fill_point_segment(const Rings& rings, const EdgeEnds& e, AxisEdge& out) {
   const double fx = static_cast<double>(f.x - a.x), fy = static_cast<double>(f.y - a.y);
   const double along = fx * out.ux + fy * out.uy;
   // Exact sign of the focus side, then its distance.
-  const std::int64_t side = (b.x - a.x) * (f.y - a.y) - (b.y - a.y) * (f.x - a.x);
+  const std::int64_t side = exact::orient(a, b, f);
   out.nx = side > 0 ? -out.uy : out.uy;
   out.ny = side > 0 ? out.ux : -out.ux;
   out.h = std::abs(static_cast<double>(side)) / len;

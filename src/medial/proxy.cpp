@@ -76,11 +76,6 @@ struct Refused {
   InputError error;
 };
 
-
-std::int64_t turn(const IPoint& a, const IPoint& b, const IPoint& c) {
-  return (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
-}
-
 double dist(const IPoint& a, const IPoint& b) {
   return std::hypot(static_cast<double>(a.x - b.x), static_cast<double>(a.y - b.y));
 }
@@ -148,7 +143,7 @@ Selection select_sites(const Rings& rings, double rho, double w) {
     pt.assign(n, 0);
     for (int i = 0; i < n; ++i) {
       // Convex and flat vertices may be touched; reflex ones never.
-      pt[i] = turn(g[(i + n - 1) % n], g[i], g[(i + 1) % n]) >= 0;
+      pt[i] = exact::orient(g[(i + n - 1) % n], g[i], g[(i + 1) % n]) >= 0;
       seg[i] = edge_may_be_touched(g, i, rho);
     }
     for (int i = 0; i < n; ++i)
@@ -463,7 +458,7 @@ class Proxy {
       if (s.point) {
         const auto& g = rings_[s.boundary];
         const int n = static_cast<int>(g.size());
-        reflex_point[c] = turn(g[(s.index + n - 1) % n], g[s.index], g[(s.index + 1) % n]) < 0;
+        reflex_point[c] = exact::orient(g[(s.index + n - 1) % n], g[s.index], g[(s.index + 1) % n]) < 0;
       }
     }
     auto cell_id = [&](const Diagram::cell_type* c) { return static_cast<std::size_t>(c - vd.cells().data()); };

@@ -42,7 +42,7 @@ class Concavities {
     value_.resize(p.boundary_count());
     for (std::size_t k = 0; k < p.boundary_count(); ++k) value_[k].assign(p.boundary(k).size(), 0.0);
     // FeatureSet is sorted by concavity, so the first feature at a vertex is its deepest.
-    for (const Feature& f : features.features) {
+    for (const Feature& f : features.minima) {
       const VertexRef v = f.vertex;
       if (v.boundary < 0 || static_cast<std::size_t>(v.boundary) >= p.boundary_count() || v.index < 0 ||
           static_cast<std::size_t>(v.index) >= p.boundary(static_cast<std::size_t>(v.boundary)).size())
