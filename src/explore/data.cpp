@@ -38,7 +38,7 @@ int count_intolerable(const FeatureSet& features, double tau) {
 }
 
 int count_cut_minima(const FeatureSet& features, const std::vector<Cut>& cuts) {
-  return static_cast<int>(std::count_if(features.features.begin(), features.features.end(), [&](const Feature& f) {
+  return static_cast<int>(std::count_if(features.minima.begin(), features.minima.end(), [&](const Feature& f) {
     return std::any_of(cuts.begin(), cuts.end(),
                        [&](const Cut& c) { return c.from == f.vertex || c.to == f.vertex; });
   }));
