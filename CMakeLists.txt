@@ -94,9 +94,9 @@ set(ALPHADECOMP_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wno-unused-parameter
 set(ALPHADECOMP_SOURCES
   # errors, limits, normalisation, the integer grid, the minimum enclosing circle (Sec. 3)
   src/geometry/errors.cpp src/geometry/limits.cpp src/geometry/geometry.cpp src/geometry/mec.cpp
-  src/geometry/normalize.cpp src/geometry/sweep.cpp
-  # helpers shared by the readers and writers; locating points in rings
-  src/io/io_detail.cpp src/io/ring_locator.cpp
+  src/geometry/normalize.cpp src/geometry/sweep.cpp src/geometry/ring_locator.cpp
+  # helpers shared by the readers and writers
+  src/io/io_detail.cpp
   # readers of polygon files (.poly, WKT, GeoJSON, shape-structure JSON) and load()
   src/read/readers.cpp src/read/read_poly.cpp src/read/read_wkt.cpp src/read/read_json.cpp
   # images: decoding them and tracing them into polygons (Sec. 6, input)
@@ -118,14 +118,16 @@ set(ALPHADECOMP_SOURCES
   # the natural preset's part cuts
   src/parts/part_cuts.cpp
   # decompose(), Steiner cuts, the split into components, the checker, presets (Sec. 5)
-  src/decompose/pipeline.cpp src/decompose/decompose.cpp src/decompose/steiner.cpp src/decompose/split.cpp
+  src/decompose/pipeline.cpp src/decompose/decompose.cpp src/decompose/leftovers.cpp src/decompose/steiner.cpp
+  src/decompose/split.cpp
   src/decompose/check.cpp src/decompose/parts.cpp src/decompose/preset.cpp
   # approximate convex decomposition, the baseline (Sec. 6.1)
   src/acd/acd.cpp src/acd/concavity.cpp src/acd/geodesic.cpp
   # writers: .poly, WKT, GeoJSON (of polygons and of parts), the JSON reports, atomic outputs
   src/write/writers.cpp src/write/parts_geojson.cpp src/write/report.cpp src/write/outputs.cpp)
 set(ALPHADECOMP_HEADERS acd.hpp alphadecomp.hpp bridges.hpp convolution.hpp cuts.hpp decompose.hpp errors.hpp
-  features.hpp geometry.hpp io.hpp limits.hpp part_cuts.hpp parts.hpp preset.hpp report.hpp trace.hpp types.hpp)
+  features.hpp geometry.hpp io.hpp limits.hpp options.hpp part_cuts.hpp parts.hpp preset.hpp report.hpp trace.hpp
+  types.hpp)
 
 # The tools, alphadecomp::tools: what is drawn, shown and run on top of the
 # core. Only draw.hpp and demo.hpp are public; the SVG canvas, the pages, the

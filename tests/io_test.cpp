@@ -24,7 +24,6 @@
 #include "alphadecomp/io.hpp"
 #include "alphadecomp/report.hpp"
 #include "alphadecomp/trace.hpp"
-#include "io/ring_locator.hpp"
 #include "test_util.hpp"
 
 namespace alphadecomp {
@@ -147,9 +146,7 @@ TEST(IoWriters, AtomicWriteReplacesAndLeavesNoTemporaryFile) {
   write_file_atomic(p.string(), "first");
   write_file_atomic(p.string(), "second, longer");
   EXPECT_EQ(slurp(p), "second, longer");
-  std::size_t entries = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
-  EXPECT_EQ(entries, 1u);
+  EXPECT_EQ(testing::entries_in(dir.path()).size(), 1u);
 }
 
 TEST(IoWriters, AtomicWriteFailsWithInputError) {
@@ -163,9 +160,7 @@ TEST(IoWriters, AtomicWriteFailsWithInputError) {
   // A directory in the way: rename fails and the temporary file is removed.
   fs::create_directories(dir.path() / "dir" / "inner");
   EXPECT_THROW(write_file_atomic((dir.path() / "dir").string(), "x"), InputError);
-  std::size_t entries = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
-  EXPECT_EQ(entries, 1u);
+  EXPECT_EQ(testing::entries_in(dir.path()).size(), 1u);
 }
 
 TEST(IoWriters, SaveRejectsUnknownExtension) {
@@ -184,9 +179,7 @@ TEST(IoOutputs, AFailingOutputLeavesEveryOtherTargetAsItWas) {
                InputError);
   EXPECT_EQ(slurp(json), "old");
   // Nothing left but the old file: no temporary file, no backup.
-  std::size_t entries = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
-  EXPECT_EQ(entries, 1u);
+  EXPECT_EQ(testing::entries_in(dir.path()).size(), 1u);
   // A folder in the way of the second output: the first is not written either.
   fs::remove(json);
   fs::create_directories(dir.path() / "pic.svg");
@@ -552,7 +545,7 @@ TEST(IoBadFiles, TableListsEveryFileInTheFolder) {
   std::set<std::string> listed;
   for (const BadFile& b : kBadFiles) EXPECT_TRUE(listed.insert(b.file).second) << "listed twice: " << b.file;
   std::set<std::string> present;
-  for (const auto& e : fs::directory_iterator(test_data() / "bad")) present.insert(e.path().filename().string());
+  for (const fs::path& e : testing::entries_in(test_data() / "bad")) present.insert(e.filename().string());
   EXPECT_EQ(listed, present);
   EXPECT_GE(present.size(), 24u);
 }
@@ -626,48 +619,6 @@ TEST(IoRobustness, DeepNestingDoesNotRecurse) {
   std::string collections;
   for (int i = 0; i < 20; ++i) collections += "{\"type\":\"GeometryCollection\",\"geometries\":[";
   expect_clean(read_geojson, collections);
-}
-
-TEST(IoRingLocator, AgreesWithLocateEverywhere) {
-  // A spiky ring on even integers, so edge midpoints are exactly on edges,
-  // plus one long edge that crosses every slab.
-  std::mt19937 rng(99);
-  Ring ring;
-  const int n = 2000;
-  for (int i = 0; i < n; ++i) {
-    const double t = 2 * M_PI * i / n;
-    const double r = (i % 2 == 0 ? 4000 : 2500) + 2.0 * static_cast<double>(rng() % 500);
-    ring.push_back({2 * std::round(r * std::cos(t) / 2), 2 * std::round(r * std::sin(t) / 2)});
-  }
-  ring.push_back({0, 6000});
-  ring.push_back({0, -6000});
-  const io_detail::RingLocator locator(ring);
-  std::vector<Point> queries;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Point a = ring[i];
-    const Point b = ring[(i + 1) % ring.size()];
-    queries.push_back(a);
-    queries.push_back({(a.x + b.x) / 2, (a.y + b.y) / 2});
-  }
-  for (int i = 0; i < 20000; ++i)
-    queries.push_back({static_cast<double>(rng() % 14000) - 7000, static_cast<double>(rng() % 14000) - 7000});
-  int inside = 0;
-  for (const Point& q : queries) {
-    ASSERT_EQ(locator.locate(q), locate(ring, q)) << q.x << " " << q.y;
-    inside += locator.locate(q) > 0 ? 1 : 0;
-  }
-  EXPECT_GT(inside, 1000);  // the test covers all three outcomes
-}
-
-TEST(IoRingLocator, DegenerateRingsAreSafe) {
-  const Ring flat{{0, 0}, {5, 0}, {10, 0}};
-  const io_detail::RingLocator locator(flat);
-  EXPECT_EQ(locator.locate({5, 0}), 0);
-  EXPECT_EQ(locator.locate({5, 1}), -1);
-  const Ring huge{{-1e308, -1.7e308}, {1e308, -1.7e308}, {0, 1.7e308}};
-  const io_detail::RingLocator wide(huge);
-  EXPECT_EQ(wide.locate({0, 0}), locate(huge, Point{0, 0}));
-  EXPECT_EQ(wide.locate({0, 1e308}), locate(huge, Point{0, 1e308}));
 }
 
 // ------------------------------------------------------------------ real data

@@ -54,6 +54,7 @@
 
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/limits.hpp"
+#include "geometry/exact.hpp"
 #include "medial/axis.hpp"
 #include "medial/circle_events.hpp"
 #include "medial/interval_index.hpp"
@@ -74,11 +75,6 @@ struct Unsure {};
 struct Refused {
   InputError error;
 };
-
-
-std::int64_t turn(const IPoint& a, const IPoint& b, const IPoint& c) {
-  return (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
-}
 
 double dist(const IPoint& a, const IPoint& b) {
   return std::hypot(static_cast<double>(a.x - b.x), static_cast<double>(a.y - b.y));
@@ -147,7 +143,7 @@ Selection select_sites(const Rings& rings, double rho, double w) {
     pt.assign(n, 0);
     for (int i = 0; i < n; ++i) {
       // Convex and flat vertices may be touched; reflex ones never.
-      pt[i] = turn(g[(i + n - 1) % n], g[i], g[(i + 1) % n]) >= 0;
+      pt[i] = exact::orient(g[(i + n - 1) % n], g[i], g[(i + 1) % n]) >= 0;
       seg[i] = edge_may_be_touched(g, i, rho);
     }
     for (int i = 0; i < n; ++i)
@@ -462,7 +458,7 @@ class Proxy {
       if (s.point) {
         const auto& g = rings_[s.boundary];
         const int n = static_cast<int>(g.size());
-        reflex_point[c] = turn(g[(s.index + n - 1) % n], g[s.index], g[(s.index + 1) % n]) < 0;
+        reflex_point[c] = exact::orient(g[(s.index + n - 1) % n], g[s.index], g[(s.index + 1) % n]) < 0;
       }
     }
     auto cell_id = [&](const Diagram::cell_type* c) { return static_cast<std::size_t>(c - vd.cells().data()); };
@@ -573,8 +569,7 @@ class Proxy {
 
   // Whether segment pq crosses the ray from the root to +x (half-open in y).
   static bool ray_crosses(const HoleRoot& h, double px, double py, double qx, double qy) {
-    if ((py > h.y) == (qy > h.y)) return false;
-    return px + (h.y - py) * (qx - px) / (qy - py) > h.x;
+    return exact::crosses_ray(Point{px, py}, Point{qx, qy}, Point{h.x, h.y});
   }
 
   // True if the bridge's chain from pocket.first to pocket.last, closed by
