@@ -69,12 +69,14 @@ void translate_errors(std::exception_ptr p) {
     a["vertex"] = e.vertex();
     raise_with_attributes(g_geometry_error, e.what(), a);
   } catch (const LimitError& e) {
-    // The keyword argument that raises the limit, as Python spells it.
+    // The keyword argument that raises the limit, as Python spells it (none
+    // for a limit that only a C++ argument sets: its message states it).
     std::string keyword = e.limit();
     for (char& c : keyword)
       if (c == '-') c = '_';
-    const std::string what = (e.file().empty() ? "" : e.file() + ": ") + e.message() + " (the limit is " +
-                             std::to_string(e.bound()) + "; " + keyword + "= raises it)";
+    const std::string raise =
+        keyword.empty() ? "" : " (the limit is " + std::to_string(e.bound()) + "; " + keyword + "= raises it)";
+    const std::string what = (e.file().empty() ? "" : e.file() + ": ") + e.message() + raise;
     py::dict a;
     a["file"] = e.file();
     a["limit"] = keyword;

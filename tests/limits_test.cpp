@@ -6,8 +6,11 @@
 
 #include <csignal>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -54,6 +57,36 @@ TEST(LimitErrors, AreErrorsNamingTheLimitAndTheOptionThatRaisesIt) {
   const InputError input("bad", "f.wkt", 3, 2);
   EXPECT_EQ(std::string(static_cast<const Error&>(input).what()), "f.wkt:3: bad (vertex 2)");
   EXPECT_EQ(std::string(static_cast<const Error&>(GeometryError("g", 1, 2)).what()), "g (boundary 1, vertex 2)");
+}
+
+TEST(LimitErrors, ALimitThatNoOptionRaisesIsStatedByItsMessageAlone) {
+  // The GLPK time limit of select_cuts is a C++ argument, not an option.
+  const LimitError e("GLPK time limit of 5 ms reached in the cut selection", "", 5);
+  EXPECT_EQ(std::string(e.what()), "GLPK time limit of 5 ms reached in the cut selection");
+  EXPECT_EQ(e.limit(), "");
+  EXPECT_EQ(e.bound(), 5u);
+}
+
+TEST(LimitErrors, FailureOfMapsErrorsToExitCodeTwoAndEverythingElseToOne) {
+  const auto of = [](auto error) { return failure_of(std::make_exception_ptr(error)); };
+  const Failure input = of(InputError("bad", "f.wkt", 3));
+  EXPECT_EQ(input.exit_code, 2);
+  EXPECT_EQ(input.message, "f.wkt:3: bad");
+  EXPECT_EQ(input.file, "f.wkt");
+  const Failure limit = of(LimitError("too many vertices: 9", "max-vertices", 8, "f.wkt"));
+  EXPECT_EQ(limit.exit_code, 2);
+  EXPECT_EQ(limit.file, "f.wkt");
+  const Failure geometry = of(GeometryError("g", 1));
+  EXPECT_EQ(geometry.exit_code, 2);
+  EXPECT_EQ(geometry.message, "g (boundary 1)");
+  EXPECT_EQ(geometry.file, "");
+  const Failure memory = of(std::bad_alloc());
+  EXPECT_EQ(memory.exit_code, 1);
+  EXPECT_EQ(memory.message, "out of memory");
+  const Failure bug = of(std::logic_error("oops"));
+  EXPECT_EQ(bug.exit_code, 1);
+  EXPECT_EQ(bug.message, "internal error: oops");
+  EXPECT_EQ(of(42).exit_code, 1);
 }
 
 TEST(LimitInputBytes, AFileLargerThanTheLimitIsRefusedBeforeReading) {

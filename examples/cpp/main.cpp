@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
         std::cout << "  cut (" << c.a.x << ", " << c.a.y << ") - (" << c.b.x << ", " << c.b.y << ")\n";
       }
     }
-  } catch (const alphadecomp::InputError& e) {
+  } catch (const alphadecomp::Error& e) {
+    // InputError, GeometryError or LimitError: this input cannot be decomposed.
     std::cerr << e.what() << "\n";
     return 2;
   }

@@ -134,7 +134,7 @@ struct Selection {
 // capacity < 0: the smallest n at which the solver resolves its most minima.
 // Solver::DynamicProgram is Eqs. 4-5; Solver::Exact is a 0/1 program in GLPK.
 // time_limit_ms > 0 bounds each GLPK solve (Exact only); reaching it throws
-// GeometryError("GLPK time limit ...").
+// LimitError("GLPK time limit ...") with bound() == time_limit_ms.
 Selection select_cuts(const CutProblem& problem, Solver solver, int capacity = -1, int time_limit_ms = 0);
 
 // "" when `s` satisfies every constraint of `problem` at `capacity` and its

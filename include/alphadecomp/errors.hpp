@@ -1,8 +1,10 @@
 // Typed errors, with one base class. The library never prints; it throws
-// these, and the CLI turns every Error into one line on stderr and exit code 2.
-// Anything else that escapes is a bug of the library (exit code 1).
+// these, and the CLI turns every Error into one line on stderr and exit code 2
+// (failure_of below). Anything else that escapes is a bug of the library
+// (exit code 1).
 #pragma once
 #include <cstdint>
+#include <exception>
 #include <stdexcept>
 #include <string>
 
@@ -48,10 +50,13 @@ class GeometryError : public Error {
 };
 
 // A resource limit (limits.hpp): the input is larger than the library agrees
-// to read, decode or compute with under the current limit. limit() names the
-// limit as the option that raises it is spelt on the command line
-// ("max-image-pixels"; the Python keyword is the same with '_'), so what() is
-// "FILE: MESSAGE (the limit is N; --LIMIT raises it)".
+// to read, decode or compute with under the current limit, or a computation
+// ran out of the time it was given. limit() names the limit as the option
+// that raises it is spelt on the command line ("max-image-pixels"; the Python
+// keyword is the same with '_'), so what() is
+// "FILE: MESSAGE (the limit is N; --LIMIT raises it)". A limit that only a
+// function argument sets (the time_limit_ms of select_cuts) has an empty
+// limit(); its message states the bound, and what() is "FILE: MESSAGE".
 class LimitError : public Error {
  public:
   LimitError(std::string message, std::string limit, std::uint64_t bound, std::string file = {});
@@ -66,5 +71,18 @@ class LimitError : public Error {
   std::uint64_t bound_;
   std::string file_;
 };
+
+// The one mapping from an exception that ends a run to the CLI's exit code
+// and message: an Error (the input, an option value or a limit) exits 2 with
+// what(); anything else is a bug of the library and exits 1, with "out of
+// memory" or "internal error: what()". `file` is the file that `message`
+// already names (empty when it names none), so that a caller running many
+// inputs knows whether to put the input's name in front.
+struct Failure {
+  int exit_code = 1;
+  std::string message;
+  std::string file;
+};
+Failure failure_of(const std::exception_ptr& error);
 
 }  // namespace alphadecomp

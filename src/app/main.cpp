@@ -78,15 +78,10 @@ int main(int argc, char** argv) {
   }
   try {
     return action ? action() : 2;
-  } catch (const Error& e) {
-    // InputError, GeometryError and LimitError: the input or the options.
-    std::cerr << "alphadecomp: " << one_line(e.what()) << "\n";
-    return 2;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "alphadecomp: out of memory\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "alphadecomp: internal error: " << one_line(e.what()) << "\n";
-    return 1;
+  } catch (...) {
+    // Every Error (the input, the options, a limit) exits 2, anything else 1.
+    const Failure f = failure_of(std::current_exception());
+    std::cerr << "alphadecomp: " << one_line(f.message) << "\n";
+    return f.exit_code;
   }
 }

@@ -312,23 +312,13 @@ ShapeOutcome run_shape(const BatchInput& input, const BatchOptions& options) {
     o.json = decomposition_json(label, pieces, options.options, timing, left_out, ro);
     o.timing = timing;
     o.ok = true;
-  } catch (const InputError& e) {
+  } catch (...) {
     // A bad shape is a line of the output, never the end of the batch: the
-    // exit codes are the CLI's (2 bad input, 1 our own bug), per shape.
-    o.exit_code = 2;
-    o.error = e.file().empty() ? label + ": " + e.what() : e.what();
-  } catch (const LimitError& e) {
-    o.exit_code = 2;
-    o.error = e.file().empty() ? label + ": " + e.what() : e.what();
-  } catch (const GeometryError& e) {
-    o.exit_code = 2;
-    o.error = label + ": " + e.what();
-  } catch (const std::bad_alloc&) {
-    o.exit_code = 1;
-    o.error = label + ": out of memory";
-  } catch (const std::exception& e) {
-    o.exit_code = 1;
-    o.error = label + ": internal error: " + e.what();
+    // exit codes are the CLI's (2 bad input, 1 our own bug), per shape, and
+    // the message names the input unless it names its file already.
+    const Failure f = failure_of(std::current_exception());
+    o.exit_code = f.exit_code;
+    o.error = f.file.empty() ? label + ": " + f.message : f.message;
   }
   if (!o.ok) {
     o.json = error_json(label, o.error);

@@ -3,6 +3,7 @@
 // minimum (y, resolved). Lexicographic goals are solved as successive programs.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "alphadecomp/errors.hpp"
@@ -113,7 +114,8 @@ class Program {
     const int ret = glp_.intopt(lp_, &parm);
     glp_.term_out(previous);
     if (ret == GLP_ETMLIM)
-      throw GeometryError("GLPK time limit of " + std::to_string(time_limit_ms_) + " ms reached in the cut selection");
+      throw LimitError("GLPK time limit of " + std::to_string(time_limit_ms_) + " ms reached in the cut selection", "",
+                       static_cast<std::uint64_t>(time_limit_ms_));
     if (ret != 0 || glp_.mip_status(lp_) != GLP_OPT)
       throw GeometryError("GLPK could not solve the cut selection (code " + std::to_string(ret) + ")");
     return glp_.mip_obj_val(lp_);
