@@ -44,7 +44,23 @@ struct AlphaBridge {
   Pocket pocket;
 };
 
+// The canonical order of bridges, the order both engines return: by pocket
+// (boundary, first, last), then by centre.
+inline bool canonical_less(const AlphaBridge& p, const AlphaBridge& q) {
+  if (p.pocket.boundary != q.pocket.boundary) return p.pocket.boundary < q.pocket.boundary;
+  if (p.pocket.first != q.pocket.first) return p.pocket.first < q.pocket.first;
+  if (p.pocket.last != q.pocket.last) return p.pocket.last < q.pocket.last;
+  if (p.center.x != q.center.x) return p.center.x < q.center.x;
+  return p.center.y < q.center.y;
+}
+
 enum class Engine { Medial, Convolution };
+
+// "medial", "convolution": the names on the command line, in Python and in
+// reports (preset.cpp holds the names of every option enum).
+const char* to_string(Engine engine);
+// Inverse of to_string, case-sensitive. Throws InputError naming the choices.
+Engine parse_engine(const std::string& name);
 
 // The exterior medial axis of P (outside the outer boundary and inside the
 // holes), built once from Boost.Polygon's segment Voronoi diagram. It answers

@@ -120,14 +120,6 @@ int vertex_sources(const AlphaBridge& b) {
   return (b.source_a.kind == Source::Kind::Vertex ? 1 : 0) + (b.source_b.kind == Source::Kind::Vertex ? 1 : 0);
 }
 
-bool pocket_less(const AlphaBridge& x, const AlphaBridge& y) {
-  if (x.pocket.boundary != y.pocket.boundary) return x.pocket.boundary < y.pocket.boundary;
-  if (x.pocket.first != y.pocket.first) return x.pocket.first < y.pocket.first;
-  if (x.pocket.last != y.pocket.last) return x.pocket.last < y.pocket.last;
-  if (x.center.x != y.center.x) return x.center.x < y.center.x;
-  return x.center.y < y.center.y;
-}
-
 // Every centre is found from both of its elements, and a centre whose
 // tangent point is a vertex from both the vertex's arc and the edge's side.
 // Keeps one bridge per (centre, a, b), preferring vertex sources.
@@ -146,7 +138,7 @@ std::vector<AlphaBridge> deduplicate(std::vector<AlphaBridge> raw, double tol) {
       used[j] = 1;
       const int vj = vertex_sources(raw[j]);
       const int vb = vertex_sources(raw[best]);
-      if (vj > vb || (vj == vb && pocket_less(raw[j], raw[best]))) best = j;
+      if (vj > vb || (vj == vb && canonical_less(raw[j], raw[best]))) best = j;
     }
     // Both engines drop a bridge whose tangent points coincide: it closes off
     // no measurable pocket.
@@ -212,7 +204,7 @@ std::vector<AlphaBridge> resolve_vertices(const BoundaryContext& ctx, const conv
       for (std::size_t j = i + 1; j < t.size(); ++j) {
         const AlphaBridge c = make_bridge(ctx, x, t[i], t[j]);
         if (!have || pocket_length(c, n) > pocket_length(best, n) ||
-            (pocket_length(c, n) == pocket_length(best, n) && pocket_less(c, best))) {
+            (pocket_length(c, n) == pocket_length(best, n) && canonical_less(c, best))) {
           best = c;
           have = true;
         }
@@ -329,7 +321,7 @@ std::vector<AlphaBridge> convolution_bridges(const Shape& shape, double alpha) {
       out.push_back(std::move(b));
     }
   }
-  std::sort(out.begin(), out.end(), pocket_less);
+  std::sort(out.begin(), out.end(), canonical_less);
   return out;
 }
 

@@ -115,18 +115,6 @@ AlphaBridge make_bridge(const BridgeContext& axis, const AxisEdge& e, double t) 
   return b;
 }
 
-namespace {
-
-bool canonical_less(const AlphaBridge& p, const AlphaBridge& q) {
-  if (p.pocket.boundary != q.pocket.boundary) return p.pocket.boundary < q.pocket.boundary;
-  if (p.pocket.first != q.pocket.first) return p.pocket.first < q.pocket.first;
-  if (p.pocket.last != q.pocket.last) return p.pocket.last < q.pocket.last;
-  if (p.center.x != q.center.x) return p.center.x < q.center.x;
-  return p.center.y < q.center.y;
-}
-
-}  // namespace
-
 std::vector<int> canonical_order(double diameter, std::vector<AlphaBridge>& made) {
   // Both engines drop a bridge whose tangent points coincide to 1e-8 D in x
   // and y (a nearly flat reflex vertex): it closes off no measurable pocket.
