@@ -80,7 +80,7 @@ void print_counts() {
         lo = std::min(lo, n);
         hi = std::max(hi, n);
       }
-      std::printf("  %-6s %-8s %5.2f (%zu-%zu)\n", acd_measure_name(m), c.c_str(),
+      std::printf("  %-6s %-8s %5.2f (%zu-%zu)\n", to_string(m), c.c_str(),
                   static_cast<double>(sum) / it->second.size(), lo, hi);
     }
   }
@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
   print_counts();
   for (const AcdMeasure m : kMeasures) {
     for (const std::string& c : kClasses) {
-      benchmark::RegisterBenchmark(("BM_Acd/" + std::string(acd_measure_name(m)) + "/" + c).c_str(), BM_Acd, c, m)
+      benchmark::RegisterBenchmark(("BM_Acd/" + std::string(to_string(m)) + "/" + c).c_str(), BM_Acd, c, m)
           ->Unit(benchmark::kMillisecond);
     }
   }

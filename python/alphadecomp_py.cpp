@@ -244,28 +244,9 @@ double width_option(const py::handle& obj) { return number_option(obj, "width", 
 
 // ---------------------------------------------------------------- option names
 
-Engine engine_from(const py::handle& obj) {
-  const std::string name = text_option(obj, "engine");
-  if (name == "medial") return Engine::Medial;
-  if (name == "convolution") return Engine::Convolution;
-  throw InputError("engine: '" + name + "' is not one of medial, convolution");
-}
-
-const char* engine_name(Engine e) { return e == Engine::Medial ? "medial" : "convolution"; }
-
-Solver solver_from(const py::handle& obj) {
-  const std::string name = text_option(obj, "solver");
-  if (name == "dp") return Solver::DynamicProgram;
-  if (name == "exact") return Solver::Exact;
-  throw InputError("solver: '" + name + "' is not one of dp, exact");
-}
-
-Method method_from(const py::handle& obj) {
-  const std::string name = text_option(obj, "method");
-  if (name == "alpha") return Method::Alpha;
-  if (name == "acd") return Method::Acd;
-  throw InputError("method: '" + name + "' is not one of alpha, acd");
-}
+Engine engine_from(const py::handle& obj) { return parse_engine(text_option(obj, "engine")); }
+Solver solver_from(const py::handle& obj) { return parse_solver(text_option(obj, "solver")); }
+Method method_from(const py::handle& obj) { return parse_method(text_option(obj, "method")); }
 
 double alpha_option(const py::handle& obj, const std::string& name) {
   return number_option(obj, name, kMinAlpha, kMaxAlpha);
@@ -610,7 +591,7 @@ Options decompose_options(const py::object& alpha, const py::object& tau, const 
   if (!tau.is_none()) o.decompose.tau = o.acd.tau = tau_option(tau);
   if (!solver.is_none()) o.decompose.solver = solver_from(solver);
   if (!max_cuts.is_none()) o.decompose.max_cuts = static_cast<int>(integer_option(max_cuts, "max_cuts", -1, kMaxCuts));
-  if (!acd_measure.is_none()) o.acd.measure = acd_measure_from_name(text_option(acd_measure, "acd_measure"));
+  if (!acd_measure.is_none()) o.acd.measure = parse_acd_measure(text_option(acd_measure, "acd_measure"));
   return o;
 }
 
@@ -986,7 +967,7 @@ void bind_results(py::module_& m) {
                              "wall-clock ms of the stages of the paper's Table 1")
       .def_property_readonly("stats", [](const PyDecomposition& d) { return stats_to(d.result.decomposition); })
       .def_property_readonly("method", [](const PyDecomposition& d) {
-        return d.options.method == Method::Acd ? "acd" : "alpha";
+        return to_string(d.options.method);
       })
       .def_property_readonly("tau", [](const PyDecomposition& d) { return method_tau(d.options); })
       .def_property_readonly("preset", [](const PyDecomposition& d) { return to_string(d.options.preset); },
@@ -1043,7 +1024,7 @@ void bind_results(py::module_& m) {
       .def_readonly("shape", &PyBridges::shape)
       .def_readonly("alpha", &PyBridges::alpha)
       .def_property_readonly("radius", [](const PyBridges& b) { return b.alpha * b.shape.diameter / 2; })
-      .def_property_readonly("engine", [](const PyBridges& b) { return engine_name(b.engine); })
+      .def_property_readonly("engine", [](const PyBridges& b) { return to_string(b.engine); })
       .def_readonly("bridges", &PyBridges::bridges)
       .def("json", [](const PyBridges& b, const py::object& indent) {
             return bridges_json(b.shape, b.alpha, b.engine, b.bridges, report_options(indent, py::bool_(true)));
@@ -1120,11 +1101,11 @@ void bind_functions(py::module_& m) {
 
   m.def("features", &run_features, py::arg("outer"), py::arg("holes") = no_holes,
         py::arg("alpha") = py::make_tuple(0.05, 1.0), py::arg("steps") = py::none(), py::arg("tau") = 0.05,
-        py::arg("engine") = "medial", py::arg("alphas") = py::none(),
+        py::arg("engine") = to_string(Engine::Medial), py::arg("alphas") = py::none(),
         "Pocket minima, their concavity and persistence across alpha (Sections 4.1, 4.3).");
 
   m.def("bridges", &run_bridges, py::arg("outer"), py::arg("holes") = no_holes, py::arg("alpha") = 0.1,
-        py::arg("engine") = "medial", "The alpha-bridges at one alpha (a fraction of D), in canonical order.");
+        py::arg("engine") = to_string(Engine::Medial), "The alpha-bridges at one alpha (a fraction of D), in canonical order.");
 
   m.def("load", &run_load, py::arg("path"), py::arg("format") = py::none(), py::arg("invert") = false,
         py::arg("max_vertices") = LoadOptions{}.max_vertices, py::arg("max_input_bytes") = LoadOptions{}.max_input_bytes,

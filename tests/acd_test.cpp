@@ -48,7 +48,7 @@ std::optional<Shape> largest_shape(const std::filesystem::path& path) {
 }
 
 void expect_valid_acd(const std::filesystem::path& path, const AcdOptions& options) {
-  SCOPED_TRACE(acd_measure_name(options.measure));
+  SCOPED_TRACE(to_string(options.measure));
   SCOPED_TRACE(path.string());
   const std::optional<Shape> s = largest_shape(path);
   ASSERT_TRUE(s.has_value());
@@ -374,10 +374,10 @@ TEST(Acd, RejectsBadOptions) {
   o.weights.distance = -0.5;
   EXPECT_THROW(acd_decompose(s, o), InputError);
   for (const AcdMeasure m : {AcdMeasure::StraightLine, AcdMeasure::ShortestPath, AcdMeasure::Hybrid})
-    EXPECT_EQ(acd_measure_from_name(acd_measure_name(m)), m);
-  EXPECT_STREQ(acd_measure_name(AcdMeasure::ShortestPath), "sp");
-  EXPECT_STREQ(acd_measure_name(AcdMeasure::Hybrid), "hybrid");
-  EXPECT_THROW(acd_measure_from_name("geodesic"), InputError);
+    EXPECT_EQ(parse_acd_measure(to_string(m)), m);
+  EXPECT_STREQ(to_string(AcdMeasure::ShortestPath), "sp");
+  EXPECT_STREQ(to_string(AcdMeasure::Hybrid), "hybrid");
+  EXPECT_THROW(parse_acd_measure("geodesic"), InputError);
 }
 
 TEST(Acd, CheckerRejectsAComponentAboveTau) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <utility>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -304,6 +305,34 @@ TEST(Presets, PaperIsTheDefaultOptionsAndNaturalUsesPartCuts) {
   EXPECT_FALSE(natural.decompose.parts.resolve_ends);
   EXPECT_EQ(natural.preset, Preset::Natural);
   EXPECT_EQ(natural.method, Method::Alpha);
+}
+
+// Every option enum round-trips through its name, and an unknown name is
+// refused naming the option and its choices.
+template <class E>
+void expect_names(E (*parse)(const std::string&), std::initializer_list<std::pair<E, const char*>> names) {
+  for (const auto& [value, name] : names) {
+    EXPECT_STREQ(to_string(value), name);
+    EXPECT_EQ(parse(name), value) << name;
+  }
+  EXPECT_THROW(parse("Medial"), InputError);
+  EXPECT_THROW(parse(""), InputError);
+}
+
+TEST(OptionNames, EachEnumRoundTripsThroughTheNamesOfTheCommandLine) {
+  expect_names(parse_preset, {{Preset::Paper, "paper"}, {Preset::Natural, "natural"}});
+  expect_names(parse_method, {{Method::Alpha, "alpha"}, {Method::Acd, "acd"}});
+  expect_names(parse_engine, {{Engine::Medial, "medial"}, {Engine::Convolution, "convolution"}});
+  expect_names(parse_solver, {{Solver::DynamicProgram, "dp"}, {Solver::Exact, "exact"}});
+  expect_names(parse_cut_rule, {{CutRule::Paper, "paper"}, {CutRule::PartCuts, "parts"}});
+  expect_names(parse_acd_measure,
+               {{AcdMeasure::StraightLine, "sl"}, {AcdMeasure::ShortestPath, "sp"}, {AcdMeasure::Hybrid, "hybrid"}});
+  try {
+    parse_solver("glpk");
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "solver: 'glpk' is not one of dp, exact");
+  }
 }
 
 }  // namespace

@@ -53,8 +53,8 @@ std::string check_acd(const Shape& shape, const Decomposition& d, const AcdOptio
 double max_component_concavity(const Polygon& component, AcdMeasure measure = AcdMeasure::StraightLine);
 
 // The measure's name in reports and on the command line: "sl", "sp", "hybrid".
-const char* acd_measure_name(AcdMeasure measure);
-// Inverse of acd_measure_name, case-sensitive. Throws InputError.
-AcdMeasure acd_measure_from_name(const std::string& name);
+const char* to_string(AcdMeasure measure);
+// Inverse of to_string, case-sensitive. Throws InputError naming the choices.
+AcdMeasure parse_acd_measure(const std::string& name);
 
 }  // namespace alphadecomp

@@ -26,6 +26,11 @@ namespace alphadecomp {
 // convex decomposition (acd.hpp); no features, only `acd` is used.
 enum class Method { Alpha, Acd };
 
+// "alpha", "acd": the names on the command line, in Python and in reports.
+const char* to_string(Method method);
+// Inverse of to_string, case-sensitive. Throws InputError naming the choices.
+Method parse_method(const std::string& name);
+
 struct Options {
   FeatureOptions features;    // the alpha samples and the bridge engine
   DecomposeOptions decompose; // tau, the solver and the knapsack capacity

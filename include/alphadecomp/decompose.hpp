@@ -19,11 +19,21 @@ struct Cut {
 
 enum class Solver { DynamicProgram, Exact };
 
+// "dp", "exact": the names on the command line, in Python and in reports.
+const char* to_string(Solver solver);
+// Inverse of to_string, case-sensitive. Throws InputError naming the choices.
+Solver parse_solver(const std::string& name);
+
 // Which cuts are made. Paper: every pocket minimum deeper than tau is resolved
 // and the knapsack of Section 5.3 picks the cut sets. PartCuts: each cut is
 // judged on its own strength in the part it would split (part_cuts.hpp);
 // tau, solver and max_cuts are then not used.
 enum class CutRule { Paper, PartCuts };
+
+// "paper", "parts": the names on the command line and in reports.
+const char* to_string(CutRule rule);
+// Inverse of to_string, case-sensitive. Throws InputError naming the choices.
+CutRule parse_cut_rule(const std::string& name);
 
 // The parameters of CutRule::PartCuts (part_cuts.hpp).
 struct PartCutOptions {

@@ -4,7 +4,6 @@
 
 #include "acd/internal.hpp"
 #include "alphadecomp/acd.hpp"
-#include "alphadecomp/errors.hpp"
 
 namespace alphadecomp {
 namespace acd_detail {
@@ -96,25 +95,6 @@ double max_component_concavity(const Polygon& component, AcdMeasure measure) {
   if (!component.holes.empty()) return std::numeric_limits<double>::infinity();
   const std::vector<double> c = acd_detail::ring_concavity(component.outer, measure);
   return c.empty() ? 0.0 : *std::max_element(c.begin(), c.end());
-}
-
-const char* acd_measure_name(AcdMeasure measure) {
-  switch (measure) {
-    case AcdMeasure::StraightLine:
-      return "sl";
-    case AcdMeasure::ShortestPath:
-      return "sp";
-    case AcdMeasure::Hybrid:
-      return "hybrid";
-  }
-  return "sl";
-}
-
-AcdMeasure acd_measure_from_name(const std::string& name) {
-  if (name == "sl") return AcdMeasure::StraightLine;
-  if (name == "sp") return AcdMeasure::ShortestPath;
-  if (name == "hybrid") return AcdMeasure::Hybrid;
-  throw InputError("unknown ACD concavity measure '" + name + "' (expected sl, sp or hybrid)");
 }
 
 }  // namespace alphadecomp

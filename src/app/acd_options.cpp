@@ -2,32 +2,24 @@
 
 namespace alphadecomp::cli {
 
-namespace {
-std::vector<std::string> preset_names() {
-  std::vector<std::string> names;
-  for (Preset p : all_presets()) names.emplace_back(to_string(p));
-  return names;
-}
-}  // namespace
-
 void add_preset(CLI::App& cmd, std::string& preset) {
   cmd.add_option("--preset", preset,
                  "paper: the paper's alpha-decomposition; natural: cuts closer to the ones people make. "
                  "Options given explicitly override the preset's values (the defaults shown are paper's)")
-      ->check(CLI::IsMember(preset_names()))
+      ->check(CLI::IsMember(names_of(Preset::Paper, Preset::Natural)))
       ->capture_default_str();
 }
 
 void add_method(CLI::App& cmd, std::string& method) {
   cmd.add_option("--method", method, "alpha: alpha-decomposition; acd: approximate convex decomposition (the baseline)")
-      ->check(CLI::IsMember({"alpha", "acd"}))
+      ->check(CLI::IsMember(names_of(Method::Alpha, Method::Acd)))
       ->capture_default_str();
 }
 
 void add_acd(CLI::App& cmd, MethodArgs& args) {
   cmd.add_option("--acd-measure", args.acd_measure, "ACD concavity measure: sl (straight line to the bridge), sp (shortest path inside the pocket), "
                  "hybrid (sl where the pocket is monotone along its bridge, else sp)")
-      ->check(CLI::IsMember({"sl", "sp", "hybrid"}))
+      ->check(CLI::IsMember(names_of(AcdMeasure::StraightLine, AcdMeasure::ShortestPath, AcdMeasure::Hybrid)))
       ->capture_default_str();
   cmd.add_option("--acd-weights", args.acd_weights, "ACD cut score weights: concavity,distance")
       ->delimiter(',')
@@ -41,8 +33,6 @@ bool given(const CLI::App& cmd, const std::string& name) {
   return o != nullptr && o->count() > 0;
 }
 
-Method method_from(const std::string& name) { return name == "acd" ? Method::Acd : Method::Alpha; }
-
 Options resolve_options(const CLI::App& cmd, const MethodArgs& args) {
   Options o = preset_options(parse_preset(args.preset));
   // The alpha samples: explicit samples replace the range and a range given
@@ -54,7 +44,7 @@ Options resolve_options(const CLI::App& cmd, const MethodArgs& args) {
   if (given(cmd, "--alpha-steps")) f.alpha_steps = args.alpha.alpha_steps;
   if (range) f.alphas.clear();
   if (given(cmd, "--alphas")) f.alphas = parse_alphas(args.alpha.alphas);
-  if (given(cmd, "--engine")) f.engine = engine_from(args.alpha.engine);
+  if (given(cmd, "--engine")) f.engine = args.alpha.engine;
   if (f.alphas.empty() && f.alpha_min > f.alpha_max) throw InputError("--alpha-min must not exceed --alpha-max");
 
   if (given(cmd, "--tau")) o.decompose.tau = o.acd.tau = args.cuts.tau;
@@ -66,8 +56,8 @@ Options resolve_options(const CLI::App& cmd, const MethodArgs& args) {
   if (given(cmd, "--min-length")) o.decompose.parts.min_length = args.cuts.parts.min_length;
   if (given(cmd, "--min-part-area")) o.decompose.parts.min_part_area = args.cuts.parts.min_part_area;
   if (given(cmd, "--resolve-ends")) o.decompose.parts.resolve_ends = args.cuts.parts.resolve_ends;
-  if (given(cmd, "--method")) o.method = method_from(args.method);
-  if (given(cmd, "--acd-measure")) o.acd.measure = acd_measure_from_name(args.acd_measure);
+  if (given(cmd, "--method")) o.method = parse_method(args.method);
+  if (given(cmd, "--acd-measure")) o.acd.measure = parse_acd_measure(args.acd_measure);
   if (given(cmd, "--acd-weights")) {
     o.acd.weights.concavity = args.acd_weights.at(0);
     o.acd.weights.distance = args.acd_weights.at(1);

@@ -16,8 +16,8 @@ struct MethodArgs {
   std::string preset = to_string(kDefaultPreset);
   AlphaArgs alpha;
   DecomposeOptions cuts;
-  std::string method = "alpha";
-  std::string acd_measure = "sl";
+  std::string method = to_string(Method::Alpha);
+  std::string acd_measure = to_string(AcdOptions{}.measure);
   std::vector<double> acd_weights{AcdWeights{}.concavity, AcdWeights{}.distance};
 };
 
@@ -35,7 +35,5 @@ bool given(const CLI::App& cmd, const std::string& name);
 // given on cmd's command line put over it; --tau sets both methods' tau. The
 // defaults shown by --help are the paper preset's.
 Options resolve_options(const CLI::App& cmd, const MethodArgs& args);
-
-Method method_from(const std::string& name);
 
 }  // namespace alphadecomp::cli

@@ -26,6 +26,13 @@ CLI::Validator number_in(double lo, double hi, bool lo_open);
 inline constexpr long long kUnbounded = std::numeric_limits<long long>::max();
 CLI::Validator integer_in(long long lo, long long hi);
 
+// The names of an option's choices (to_string of each), for CLI::IsMember:
+// a choice is spelt once, next to its enum.
+template <class... E>
+std::vector<std::string> names_of(E... values) {
+  return {to_string(values)...};
+}
+
 // --max-vertices, --max-input-bytes, --max-image-pixels (limits.hpp).
 struct LimitArgs {
   std::size_t max_vertices = LoadOptions{}.max_vertices;
@@ -67,21 +74,27 @@ struct AlphaArgs {
   double alpha_max = 1.0;
   int alpha_steps = FeatureOptions{}.alpha_steps;
   std::string alphas;  // "a,b,c"
-  std::string engine = "medial";
+  Engine engine = FeatureOptions{}.engine;
 };
+// --alpha-min, --alpha-max, --alpha-steps, --alphas and --engine.
 void add_alpha(CLI::App& cmd, AlphaArgs& args);
+// --engine medial|convolution.
+void add_engine(CLI::App& cmd, Engine& engine);
 FeatureOptions feature_options(const AlphaArgs& args);
 // The samples of --alphas "a,b,c" (empty for ""); InputError for one that is not a positive number.
 std::vector<double> parse_alphas(const std::string& list);
-Engine engine_from(const std::string& name);
 // The range of one alpha value (--alpha of bridges).
 CLI::Validator alpha_value();
 
-// --tau, spelled the same by every subcommand.
+// --tau, spelled the same by every subcommand; `help` says what tau does there.
 void add_tau(CLI::App& cmd, double& tau, const std::string& help);
-// --tau, --solver and --max-cuts, spelled the same by every subcommand that decomposes.
-void add_cut_options(CLI::App& cmd, DecomposeOptions& options);
+// --solver dp|exact.
+void add_solver(CLI::App& cmd, Solver& solver);
+// --max-cuts, the knapsack capacity.
 void add_max_cuts(CLI::App& cmd, int& max_cuts);
+// The cut options of every subcommand that decomposes: --tau, --solver,
+// --max-cuts, --cut-rule and the thresholds of the parts rule.
+void add_cut_options(CLI::App& cmd, DecomposeOptions& options);
 // -j, --jobs from `least` to kMaxJobs.
 void add_jobs(CLI::App& cmd, int& jobs, int least, const std::string& help);
 

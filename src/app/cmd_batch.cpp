@@ -258,7 +258,7 @@ void add_batch(CLI::App& app, Action& action) {
   cmd->add_option("--compare", args->compare,
                   "Also run this method (alpha or acd) and write OUTDIR/<method>/ for each, with OUTDIR/index.html "
                   "showing both side by side")
-      ->check(CLI::IsMember({"alpha", "acd"}));
+      ->check(CLI::IsMember(names_of(Method::Alpha, Method::Acd)));
   cmd->add_flag("--invert", args->invert, "Images: swap foreground and background");
   add_limits(*cmd, args->limits);
   cmd->add_flag("--explore", args->explore, "Also write OUTDIR/explore/<name>.html and link each gallery tile to it");
@@ -320,13 +320,14 @@ void add_batch(CLI::App& app, Action& action) {
       std::vector<GalleryColumn> columns;
       int code = 0;
       for (const std::string& method : {args->method.method, args->compare}) {
-        bo.options.method = method_from(method);
+        bo.options.method = parse_method(method);
         FolderRun run = run_folder(inputs, bo, *args, dir / method, method + "/");
         code = worst(code, run.code);
         const std::string alpha = bo.options.preset == Preset::Paper
                                       ? "α-decomposition"
                                       : std::string("α-decomposition (") + to_string(bo.options.preset) + ")";
-        columns.push_back({method == "acd" ? "ACD (" + args->method.acd_measure + ")" : alpha,
+        columns.push_back({bo.options.method == Method::Acd ? std::string("ACD (") + to_string(bo.options.acd.measure) + ")"
+                                                           : alpha,
                            std::move(run.gallery)});
         if (g_interrupted.load()) break;
       }

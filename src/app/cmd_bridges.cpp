@@ -10,7 +10,7 @@ void add_bridges(CLI::App& app, Action& action) {
   struct Args {
     InputArgs input;
     double alpha = 0.1;
-    std::string engine = "medial";
+    Engine engine = Engine::Medial;
     std::string out = "-";
     std::string svg;
   };
@@ -19,16 +19,14 @@ void add_bridges(CLI::App& app, Action& action) {
   cmd->add_option("--alpha", args->alpha, "Alpha, as a fraction of the MEC diameter D")
       ->required()
       ->check(alpha_value());
-  cmd->add_option("--engine", args->engine, "medial (default) or convolution (the paper's own route)")
-      ->check(CLI::IsMember({"medial", "convolution"}))
-      ->capture_default_str();
+  add_engine(*cmd, args->engine);
   cmd->add_option("-o,--output", args->out, "JSON output file, - for stdout")->capture_default_str();
   cmd->add_option("--svg", args->svg, "Also draw the bridges (like the paper's Figs. 4-5)");
   cmd->callback([&action, args] {
     action = [args] {
       check_outputs({args->out, args->svg}, args->input.path);
       const LoadedShape s = load_shape(args->input);
-      const Engine engine = engine_from(args->engine);
+      const Engine engine = args->engine;
       std::vector<std::vector<AlphaBridge>> found;
       for (const Shape& piece : s.pieces) found.push_back(bridges(piece, args->alpha, engine));
       const std::string json = bridges_json(s.pieces, found, args->alpha, engine);

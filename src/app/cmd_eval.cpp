@@ -16,8 +16,8 @@ void add_eval(CLI::App& app, Action& action) {
       "eval", "Score decompositions against the human ones of the 2D Shape Structure Dataset, as gt_eval.py does");
   struct Args {
     std::string dataset, out, html, parts, sort;
-    std::vector<std::string> methods{"alpha"};
-    std::vector<std::string> presets{"paper", "natural"};
+    std::vector<std::string> methods{to_string(Method::Alpha)};
+    std::vector<std::string> presets = names_of(Preset::Paper, Preset::Natural);
     std::vector<std::string> baselines{"one-part", "human", "majority"};
     std::vector<std::string> classes, names;
     MethodArgs method;
@@ -29,13 +29,13 @@ void add_eval(CLI::App& app, Action& action) {
   cmd->add_option("--dataset", args->dataset, "Split folder with Shapes/, Annotations/, Majority/")->required();
   cmd->add_option("--method", args->methods, "alpha and/or acd, comma-separated; alpha runs once per preset")
       ->delimiter(',')
-      ->check(CLI::IsMember({"alpha", "acd"}))
+      ->check(CLI::IsMember(names_of(Method::Alpha, Method::Acd)))
       ->capture_default_str();
   cmd->add_option("--preset", args->presets,
                   "Presets of alpha-decomposition to score, comma-separated; each is a method labelled by its name. "
                   "Options given explicitly override the presets' values (the defaults shown are paper's)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"paper", "natural"}))
+      ->check(CLI::IsMember(names_of(Preset::Paper, Preset::Natural)))
       ->capture_default_str();
   cmd->add_option("--baseline", args->baselines, "Baselines, comma-separated: one-part, human, majority")
       ->delimiter(',')
@@ -64,11 +64,10 @@ void add_eval(CLI::App& app, Action& action) {
       EvalOptions eo;
       eo.methods.clear();
       for (const std::string& m : args->methods) {
-        if (m == "acd") {
-          MethodArgs a = args->method;
-          Options o = resolve_options(*cmd, a);
+        if (parse_method(m) == Method::Acd) {
+          Options o = resolve_options(*cmd, args->method);
           o.method = Method::Acd;
-          eo.methods.push_back({"acd", o});
+          eo.methods.push_back({m, o});
           continue;
         }
         for (const std::string& p : args->presets) {

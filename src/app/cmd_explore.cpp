@@ -13,7 +13,6 @@ void add_explore(CLI::App& app, Action& action) {
     InputArgs input;
     MethodArgs method;
     ExploreOptions explore;
-    std::string solver = "dp";
     std::string out = "-";
   };
   auto args = std::make_shared<Args>();
@@ -30,16 +29,14 @@ void add_explore(CLI::App& app, Action& action) {
   cmd->add_option("--max-alpha-views", args->explore.max_alpha_views, "Most alpha samples drawn")
       ->check(integer_in(2, kMaxExploreStops))
       ->capture_default_str();
-  cmd->add_option("--solver", args->solver, "dp or exact")->check(CLI::IsMember({"dp", "exact"}))->capture_default_str();
+  add_solver(*cmd, args->method.cuts.solver);
   add_max_cuts(*cmd, args->method.cuts.max_cuts);
   cmd->add_option("-o,--output", args->out, "HTML output file, - for stdout")->capture_default_str();
   cmd->callback([&action, args, cmd] {
     action = [args, cmd] {
       check_outputs({args->out}, args->input.path);
       const LoadedShape s = load_shape(args->input);
-      MethodArgs m = args->method;
-      m.cuts.solver = args->solver == "exact" ? Solver::Exact : Solver::DynamicProgram;
-      const Options resolved = resolve_options(*cmd, m);
+      const Options resolved = resolve_options(*cmd, args->method);
       ExploreOptions o = args->explore;
       o.features = resolved.features;
       o.decompose = resolved.decompose;

@@ -144,6 +144,18 @@ double ms_since_start() {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - g_started).count();
 }
 
+namespace {
+// An option whose value is one of an enum's names: checked against them
+// before anything runs, parsed into `value`, its default shown by name.
+template <class E>
+void add_choice(CLI::App& cmd, const std::string& name, E& value, E (*parse)(const std::string&),
+                std::vector<std::string> choices, const std::string& help) {
+  cmd.add_option_function<std::string>(name, [&value, parse](const std::string& text) { value = parse(text); }, help)
+      ->check(CLI::IsMember(std::move(choices)))
+      ->default_str(to_string(value));
+}
+}  // namespace
+
 void add_tau(CLI::App& cmd, double& tau, const std::string& help) {
   cmd.add_option("--tau", tau, help)
       ->check(number_in(0, std::numeric_limits<double>::infinity(), false))
@@ -152,20 +164,11 @@ void add_tau(CLI::App& cmd, double& tau, const std::string& help) {
 
 void add_cut_options(CLI::App& cmd, DecomposeOptions& options) {
   add_tau(cmd, options.tau, "Concavity tolerance, as a fraction of D");
-  cmd.add_option_function<std::string>(
-         "--solver",
-         [&options](const std::string& name) { options.solver = name == "exact" ? Solver::Exact : Solver::DynamicProgram; },
-         "dp: the paper's knapsack dynamic program; exact: 0/1 program in GLPK")
-      ->check(CLI::IsMember({"dp", "exact"}))
-      ->default_str("dp");
+  add_solver(cmd, options.solver);
   add_max_cuts(cmd, options.max_cuts);
-  cmd.add_option_function<std::string>(
-         "--cut-rule",
-         [&options](const std::string& name) { options.rule = name == "parts" ? CutRule::PartCuts : CutRule::Paper; },
-         "paper: resolve every minimum deeper than tau (Section 5); parts: make each cut whose strength is at least "
-         "--min-strength (docs/algorithm.md, Part cuts)")
-      ->check(CLI::IsMember({"paper", "parts"}))
-      ->default_str("paper");
+  add_choice(cmd, "--cut-rule", options.rule, parse_cut_rule, names_of(CutRule::Paper, CutRule::PartCuts),
+             "paper: resolve every minimum deeper than tau (Section 5); parts: make each cut whose strength is at "
+             "least --min-strength (docs/algorithm.md, Part cuts)");
   cmd.add_option("--min-strength", options.parts.min_strength,
                  "parts rule: the least strength of a cut (concavities of its reflex ends over its length)")
       ->check(CLI::PositiveNumber)
@@ -184,6 +187,11 @@ void add_cut_options(CLI::App& cmd, DecomposeOptions& options) {
   cmd.add_option("--resolve-ends", options.parts.resolve_ends,
                  "parts rule: true = an end's concavity counts only when the cut resolves it (one cut per minimum)")
       ->capture_default_str();
+}
+
+void add_solver(CLI::App& cmd, Solver& solver) {
+  add_choice(cmd, "--solver", solver, parse_solver, names_of(Solver::DynamicProgram, Solver::Exact),
+             "dp: the paper's knapsack dynamic program; exact: 0/1 program in GLPK");
 }
 
 void add_max_cuts(CLI::App& cmd, int& max_cuts) {
@@ -210,12 +218,13 @@ void add_alpha(CLI::App& cmd, AlphaArgs& args) {
       ->check(integer_in(0, kMaxAlphaSamples))
       ->capture_default_str();
   cmd.add_option("--alphas", args.alphas, "Explicit alpha samples, comma-separated (overrides the range)");
-  cmd.add_option("--engine", args.engine, "Bridge engine")
-      ->check(CLI::IsMember({"medial", "convolution"}))
-      ->capture_default_str();
+  add_engine(cmd, args.engine);
 }
 
-Engine engine_from(const std::string& name) { return name == "convolution" ? Engine::Convolution : Engine::Medial; }
+void add_engine(CLI::App& cmd, Engine& engine) {
+  add_choice(cmd, "--engine", engine, parse_engine, names_of(Engine::Medial, Engine::Convolution),
+             "Bridge engine: medial (the exterior medial axis) or convolution (the paper's own route)");
+}
 
 std::vector<double> parse_alphas(const std::string& list) {
   std::vector<double> alphas;
@@ -240,7 +249,7 @@ FeatureOptions feature_options(const AlphaArgs& args) {
   o.alpha_min = args.alpha_min;
   o.alpha_max = args.alpha_max;
   o.alpha_steps = args.alpha_steps;
-  o.engine = engine_from(args.engine);
+  o.engine = args.engine;
   o.alphas = parse_alphas(args.alphas);
   if (o.alphas.empty() && o.alpha_min > o.alpha_max) {
     throw InputError("--alpha-min must not exceed --alpha-max");

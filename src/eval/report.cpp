@@ -49,20 +49,20 @@ ojson summary_json(const ScoreSummary& s) {
 // its figures are of (a preset's name alone would not, once options override it).
 ojson params_json(const Options& o) {
   if (o.method == Method::Acd) {
-    return {{"method", "acd"},
+    return {{"method", to_string(Method::Acd)},
             {"tau", o.acd.tau},
-            {"acd_measure", acd_measure_name(o.acd.measure)},
+            {"acd_measure", to_string(o.acd.measure)},
             {"acd_weights", {o.acd.weights.concavity, o.acd.weights.distance}}};
   }
   const FeatureOptions& f = o.features;
-  ojson j = {{"method", "alpha"}, {"preset", to_string(o.preset)}};
+  ojson j = {{"method", to_string(Method::Alpha)}, {"preset", to_string(o.preset)}};
   if (!f.alphas.empty()) j["alphas"] = f.alphas;
   j["alpha_min"] = f.alpha_min;
   j["alpha_max"] = f.alpha_max;
   j["alpha_steps"] = f.alphas.empty() ? f.alpha_steps : static_cast<int>(f.alphas.size());
-  j["engine"] = f.engine == Engine::Convolution ? "convolution" : "medial";
+  j["engine"] = to_string(f.engine);
   j["tau"] = o.decompose.tau;
-  j["solver"] = o.decompose.solver == Solver::Exact ? "exact" : "dp";
+  j["solver"] = to_string(o.decompose.solver);
   j["max_cuts"] = o.decompose.max_cuts;
   return j;
 }

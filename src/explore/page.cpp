@@ -202,8 +202,8 @@ json params_json(const ExploreOptions& o, const ExploreData& d) {
                  {"alpha_min", f.alphas.empty() ? f.alpha_min : f.alphas.front()},
                  {"alpha_max", f.alphas.empty() ? f.alpha_max : f.alphas.back()},
                  {"alpha_steps", f.alphas.empty() ? f.alpha_steps : static_cast<int>(f.alphas.size())},
-                 {"engine", f.engine == Engine::Convolution ? "convolution" : "medial"},
-                 {"solver", o.decompose.solver == Solver::Exact ? "exact" : "dp"},
+                 {"engine", to_string(f.engine)},
+                 {"solver", to_string(o.decompose.solver)},
                  {"max_cuts", o.decompose.max_cuts}};
   // As in decompose's report: only a non-paper preset is named.
   if (o.preset != Preset::Paper) params["preset"] = to_string(o.preset);

@@ -45,8 +45,6 @@ JsonOut writer(const ReportOptions& options) {
 
 std::string finish(JsonOut& w) { return w.take_line(); }
 
-const char* engine_name(Engine e) { return e == Engine::Medial ? "medial" : "convolution"; }
-
 void source(JsonOut& w, const Source& s) {
   w.begin_object()
       .key("boundary")
@@ -102,8 +100,8 @@ void alpha_params(JsonOut& w, const FeatureSet& features, const FeatureOptions& 
   w.key("alphas").begin_array();
   for (double a : features.alphas) w.value(a);
   w.end_array();
-  if (rule == CutRule::PartCuts) w.key("cut_rule").plain("parts");
-  w.key("engine").plain(engine_name(o.engine));
+  if (rule == CutRule::PartCuts) w.key("cut_rule").plain(to_string(rule));
+  w.key("engine").plain(to_string(o.engine));
 }
 }  // namespace
 
@@ -169,7 +167,7 @@ std::string bridges_json(const Shape& shape, double alpha, Engine engine, const 
       .key("diameter")
       .value(shape.diameter)
       .key("engine")
-      .plain(engine_name(engine))
+      .plain(to_string(engine))
       .key("radius")
       .value(alpha * shape.diameter / 2)
       .end_object();
@@ -273,7 +271,7 @@ namespace {
 void alpha_decomposition_params(JsonOut& w, const FeatureSet& features, const FeatureOptions& feature_options,
                                 const DecomposeOptions& decompose_options, Preset preset) {
   alpha_params(w, features, feature_options, decompose_options.rule);
-  w.key("max_cuts").value(decompose_options.max_cuts).key("method").plain("alpha");
+  w.key("max_cuts").value(decompose_options.max_cuts).key("method").plain(to_string(Method::Alpha));
   if (decompose_options.rule == CutRule::PartCuts)
     w.key("min_concavity")
         .value(decompose_options.parts.min_concavity)
@@ -286,7 +284,7 @@ void alpha_decomposition_params(JsonOut& w, const FeatureSet& features, const Fe
   if (preset != Preset::Paper) w.key("preset").string(to_string(preset));
   if (decompose_options.rule == CutRule::PartCuts) w.key("resolve_ends").value(decompose_options.parts.resolve_ends);
   w.key("solver")
-      .plain(decompose_options.solver == Solver::Exact ? "exact" : "dp")
+      .plain(to_string(decompose_options.solver))
       .key("tau")
       .value(decompose_options.tau);
 }
@@ -314,14 +312,14 @@ std::string decomposition_json(const std::string& input, const Shape& shape, con
   const AcdOptions& acd = method_options.acd;
   const auto params = [&](JsonOut& w) {
     w.key("acd_measure")
-        .string(acd_measure_name(acd.measure))
+        .string(to_string(acd.measure))
         .key("acd_weights")
         .begin_array()
         .value(acd.weights.concavity)
         .value(acd.weights.distance)
         .end_array()
         .key("method")
-        .plain("acd");
+        .plain(to_string(Method::Acd));
     if (method_options.preset != Preset::Paper) w.key("preset").string(to_string(method_options.preset));
     w.key("tau").value(acd.tau);
   };
@@ -431,7 +429,7 @@ std::string bridges_json(const std::vector<Shape>& pieces, const std::vector<std
   j.erase("holes");
   j["alpha"] = alpha;
   j["radius"] = alpha * j["diameter"].get<double>() / 2;
-  j["engine"] = engine_name(engine);
+  j["engine"] = to_string(engine);
   json list = json::array(), per = json::array();
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const json one = nlohmann::json::parse(bridges_json(pieces[k], alpha, engine, bridges[k], options));
