@@ -63,6 +63,9 @@ std::vector<GeoJsonFeature> geojson_features(const fs::path& p) {
   }
 }
 
+// One file as inputs. A GeoJSON file is read here, once, to tell a
+// FeatureCollection (one input per feature, each with its own line, parts
+// and exit code, as a GIS user expects) from a single geometry.
 void add_path(const fs::path& p, std::vector<BatchInput>& out) {
   BatchInput in;
   in.source = p.string();
@@ -88,6 +91,9 @@ void add_path(const fs::path& p, std::vector<BatchInput>& out) {
   }
 }
 
+// One command-line argument: a file, a folder (its supported files), or
+// @list (one argument a line). A list may name lists, to a bounded depth, so
+// that a list naming itself ends with an error instead of a stack overflow.
 void add_arg(const std::string& arg, std::vector<BatchInput>& out, int depth, std::uint64_t max_list_bytes) {
   if (arg.size() > 1 && arg[0] == '@') {
     const std::string list = arg.substr(1);
@@ -179,6 +185,8 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
 
+// A feature was read with its collection, past load() and its checks, so
+// its reading error (kept to be its own line) and the vertex limit apply here.
 PolygonSet load_input(const BatchInput& input, const LoadOptions& lo, LoadReport& report) {
   if (input.feature) {
     if (input.feature->error) std::rethrow_exception(input.feature->error);
@@ -232,12 +240,19 @@ std::vector<BatchInput> expand_inputs(const std::vector<std::string>& args, std:
   return out;
 }
 
+// A feature of a collection is named by its place in the file, as a GIS
+// tool would point at it; the file name alone would name every feature.
 std::string input_label(const BatchInput& input) {
   if (input.inline_geometry) return input.name;
   if (input.in_collection) return input.source + "#features[" + std::to_string(input.feature->index) + "]";
   return input.source;
 }
 
+// A stream line is a geometry when it opens like one (GeoJSON's '{', WKT's
+// keyword in any case) and a path otherwise, so that one stream can mix
+// files and geometries from a database. What has no file name to give (a
+// geometry, or a line with a NUL byte, which no path holds) is named by its
+// line number, which stays unique in the stream.
 BatchInput stream_input(const std::string& raw, std::size_t line_number) {
   BatchInput in;
   in.source = trim(raw);
@@ -303,6 +318,8 @@ ShapeOutcome run_shape(const BatchInput& input, const BatchOptions& options) {
       std::vector<Part> parts;
       for (const PieceResult& piece : pieces) {
         std::vector<Part> more = describe_parts(piece.shape, piece.decomposition);
+        // GIS parts carry the input's own coordinates, not their grid
+        // rounding, so that they meet the source layer exactly.
         restore_input_vertices(more, piece.shape.grid, polygons);
         for (Part& p : more) parts.push_back(std::move(p));
       }
@@ -331,6 +348,7 @@ std::size_t run_batch(const std::vector<BatchInput>& inputs, const BatchOptions&
                       const std::function<void(std::size_t, ShapeOutcome&&)>& on_done,
                       const std::atomic<bool>* stop) {
   const std::size_t n = inputs.size();
+  // No more threads than shapes: an idle thread would only cost its stack.
   if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(n, 1)));
 
@@ -397,6 +415,8 @@ std::size_t run_batch(const std::vector<BatchInput>& inputs, const BatchOptions&
     ++delivered;
     if (delivered >= n) break;
     lock.lock();
+    // Stopped (Ctrl-C): once the workers are gone, every shape that was
+    // started has been delivered, and the rest are never run.
     if (running == 0 && delivered >= started) break;
   }
   for (auto& t : threads) t.join();
@@ -408,6 +428,8 @@ std::string summary_csv_header() {
          "bridges_pockets_ms,cuts_ms,total_ms,error\n";
 }
 
+// An inline geometry's text would make the row as long as the geometry; the
+// JSON line holds it.
 std::string summary_csv_row(const ShapeOutcome& o) {
   const std::string source = o.input.inline_geometry ? "(inline)" : o.input.source;
   return csv_field(o.input.name) + "," + csv_field(o.input.group) + "," + csv_field(source) + "," +
@@ -490,6 +512,8 @@ std::string batch_gallery(const std::string& title, const std::vector<GalleryEnt
   return gallery_page(title, tiles, "", summary);
 }
 
+// Rows are matched by shape name, so that a column which stopped early (an
+// interrupted run) leaves "not run" cells instead of shifting the rows.
 std::string comparison_gallery(const std::string& title, const std::vector<GalleryColumn>& columns) {
   std::vector<ComparisonRow> rows;
   std::map<std::string, std::size_t> row_of;

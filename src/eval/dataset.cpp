@@ -192,7 +192,9 @@ ShapeOutcome evaluate_shape(const fs::path& root, const std::string& name, const
                               std::to_string(groups) + " edge-connected triangle groups (regions split there)"});
   }
 
-  // The majority vote: for its baseline and for the gallery.
+  // The majority vote: for its baseline and for the gallery. A defect of the
+  // majority file is an issue of the run only when its baseline is scored;
+  // otherwise it only leaves the gallery without the majority picture.
   const bool want_majority = std::find(o.baselines.begin(), o.baselines.end(), "majority") != o.baselines.end();
   {
     ShapeOutcome scratch;
@@ -204,7 +206,10 @@ ShapeOutcome evaluate_shape(const fs::path& root, const std::string& name, const
       g.majority = label_regions(labels, g.adjacency);
   }
 
-  // The decompositions, on the outline in the shape file.
+  // The decompositions, on the outline in the shape file: the triangles are
+  // the ground truth's, the outline is what a user of the method would give.
+  // An outline that cannot be read fails every method of the shape, and is
+  // listed per method, as gt_eval lists a candidate it cannot load.
   Shape shape;
   std::string load_error;
   if (!o.methods.empty()) {
@@ -232,6 +237,8 @@ ShapeOutcome evaluate_shape(const fs::path& root, const std::string& name, const
       e.assignment = std::move(a);
       e.components = r.decomposition.components;
     } catch (const std::exception& x) {
+      // A shape the method refuses is a skip of that method, not the end of
+      // the run: the means are then over the shapes it decomposed.
       out.entries.emplace_back();
       out.skipped.push_back({"failed", name + ": " + x.what()});
       continue;
@@ -273,6 +280,8 @@ ShapeOutcome evaluate_shape(const fs::path& root, const std::string& name, const
     }
   }
   out.scored = true;
+  // The report keeps every shape's ground truth for the gallery, which draws
+  // the majority and not the annotations; they are most of its memory.
   g.annotations.clear();
   g.annotations.shrink_to_fit();
   return out;
@@ -306,6 +315,8 @@ ScoreSummary summarise(const std::vector<const MethodShape*>& rows) {
     for (double x : v) sum += x;
     const double mean = sum / static_cast<double>(v.size());
     s.means[k] = mean;
+    // gt_eval gives the standard error of the mean of the three scores, so
+    // that two methods' means can be told apart from noise.
     if ((k == "ri" || k == "gce" || k == "lce") && v.size() > 1) {
       double ss = 0;
       for (double x : v) ss += (x - mean) * (x - mean);
@@ -360,6 +371,8 @@ EvalReport evaluate_dataset(const std::string& dir, const EvalOptions& options) 
   for (const std::string& b : options.baselines)
     if (std::find(kBaselines.begin(), kBaselines.end(), b) == kBaselines.end())
       throw InputError("unknown baseline " + io_detail::quote_token(b) + " (choose one-part, human, majority)");
+  // A label is a key of the report and a folder of --parts, so two methods
+  // may not share one.
   std::vector<std::string> labels;
   for (const EvalMethod& m : options.methods) labels.push_back(m.label);
   labels.insert(labels.end(), options.baselines.begin(), options.baselines.end());
@@ -379,6 +392,8 @@ EvalReport evaluate_dataset(const std::string& dir, const EvalOptions& options) 
     names.push_back(n);
   }
 
+  // Each shape's outcome has its own slot, merged in name order below, so that
+  // the report is the same for any number of jobs.
   std::vector<ShapeOutcome> outcomes(names.size());
   std::atomic<std::size_t> next{0};
   std::vector<std::exception_ptr> errors(names.size());

@@ -38,6 +38,8 @@ details { margin: .6rem 0; }
                  color: #a33; font-size: .8rem; background: #fbeeee; }
 )css";
 
+// A figure no shape gave (a mean over none, NaN) shows as a dash, not as
+// "nan", so that an empty cell reads as empty.
 std::string fixed(double v, int digits) {
   if (!std::isfinite(v)) return "–";
   char b[48];
@@ -169,6 +171,10 @@ class Thumbnail {
   long long start_x_ = 0, start_y_ = 0;
 };
 
+// The majority's regions drawn as outlines of their triangles. Points are
+// first merged by coordinates (canon): a triangulation may list one place
+// under two indices, and the edge two triangles share must cancel, or the
+// outline would run through the region.
 std::string majority_svg(const GroundTruth& g, const std::string& title) {
   Thumbnail t(bounds_of(g));
   std::vector<int> canon(g.points.size());
@@ -244,6 +250,8 @@ std::string summary_table(const EvalReport& r) {
   return h + "</tbody></table>\n";
 }
 
+// Worst class first by the sorting method's RI, so that where the method
+// falls short of people is read at the top; collapsed, as it runs long.
 std::string class_table(const EvalReport& r, const MethodReport& sort) {
   std::vector<std::pair<double, std::string>> order;
   for (const auto& [cls, s] : sort.per_class) order.push_back({s["ri"], cls});
@@ -263,6 +271,8 @@ std::string class_table(const EvalReport& r, const MethodReport& sort) {
   return h + "</tbody></table></details>\n";
 }
 
+// The count of each data issue and a few of the shapes it concerns: enough
+// to see what went wrong without a page of names (the JSON lists them all).
 std::string issues_html(const EvalReport& r) {
   std::string h;
   for (const auto& [kind, v] : r.issues.lists) {
@@ -291,6 +301,8 @@ std::string issues_html(const EvalReport& r) {
 std::string eval_html(const EvalReport& r, const std::string& sort_by) {
   const MethodReport* sort = sort_by.empty() ? nullptr : r.method(sort_by);
   if (!sort_by.empty() && sort == nullptr) throw InputError("eval: no method labelled " + io_detail::quote_token(sort_by) + " to sort by");
+  // By default the last alpha-decomposition preset sorts: the preset a run
+  // lists last is the one it is about (natural after paper).
   for (auto it = r.methods.rbegin(); sort == nullptr && it != r.methods.rend(); ++it)
     if (it->decomposition && it->options.method == Method::Alpha) sort = &*it;
   for (auto it = r.methods.rbegin(); sort == nullptr && it != r.methods.rend(); ++it)

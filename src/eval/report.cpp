@@ -9,8 +9,12 @@
 namespace alphadecomp {
 namespace {
 
+// Ordered: gt_eval writes its members in the order of its code, and a diff
+// of the two reports is only readable when the orders agree.
 using ojson = nlohmann::ordered_json;
 
+// One shape's figures under gt_eval's names; the assignment figures exist
+// only for a decomposition (a baseline's parts are triangles already).
 ojson figures_json(const MethodShape& s) {
   const ShapeFigures& f = s.figures;
   ojson j = {{"cls", s.cls},
@@ -109,6 +113,8 @@ std::string eval_json(const EvalReport& r, bool timing) {
   return out.dump(1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
+// Fixed-width columns, labels cut at 24 bytes: a table read in a terminal
+// next to gt_eval's, not parsed (the JSON is for that).
 std::string eval_table(const EvalReport& r) {
   char line[256];
   std::string out;
