@@ -9,8 +9,12 @@
 namespace alphadecomp {
 namespace {
 
+// Ordered: gt_eval writes its members in the order of its code, and a diff
+// of the two reports is only readable when the orders agree.
 using ojson = nlohmann::ordered_json;
 
+// One shape's figures under gt_eval's names; the assignment figures exist
+// only for a decomposition (a baseline's parts are triangles already).
 ojson figures_json(const MethodShape& s) {
   const ShapeFigures& f = s.figures;
   ojson j = {{"cls", s.cls},
@@ -49,20 +53,20 @@ ojson summary_json(const ScoreSummary& s) {
 // its figures are of (a preset's name alone would not, once options override it).
 ojson params_json(const Options& o) {
   if (o.method == Method::Acd) {
-    return {{"method", "acd"},
+    return {{"method", to_string(Method::Acd)},
             {"tau", o.acd.tau},
-            {"acd_measure", acd_measure_name(o.acd.measure)},
+            {"acd_measure", to_string(o.acd.measure)},
             {"acd_weights", {o.acd.weights.concavity, o.acd.weights.distance}}};
   }
   const FeatureOptions& f = o.features;
-  ojson j = {{"method", "alpha"}, {"preset", to_string(o.preset)}};
+  ojson j = {{"method", to_string(Method::Alpha)}, {"preset", to_string(o.preset)}};
   if (!f.alphas.empty()) j["alphas"] = f.alphas;
   j["alpha_min"] = f.alpha_min;
   j["alpha_max"] = f.alpha_max;
   j["alpha_steps"] = f.alphas.empty() ? f.alpha_steps : static_cast<int>(f.alphas.size());
-  j["engine"] = f.engine == Engine::Convolution ? "convolution" : "medial";
+  j["engine"] = to_string(f.engine);
   j["tau"] = o.decompose.tau;
-  j["solver"] = o.decompose.solver == Solver::Exact ? "exact" : "dp";
+  j["solver"] = to_string(o.decompose.solver);
   j["max_cuts"] = o.decompose.max_cuts;
   return j;
 }
@@ -109,6 +113,8 @@ std::string eval_json(const EvalReport& r, bool timing) {
   return out.dump(1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
+// Fixed-width columns, labels cut at 24 bytes: a table read in a terminal
+// next to gt_eval's, not parsed (the JSON is for that).
 std::string eval_table(const EvalReport& r) {
   char line[256];
   std::string out;
