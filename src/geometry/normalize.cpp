@@ -138,7 +138,7 @@ class Locations {
   Locations(const IPolygon& p, std::vector<IPoint> points) : points_(std::move(points)) {
     std::sort(points_.begin(), points_.end(), exact::lex_less);
     points_.erase(std::unique(points_.begin(), points_.end()), points_.end());
-    found_ = sweep::locate(sweep::rings_of(p), points_);
+    if (!points_.empty()) found_ = sweep::locate(sweep::rings_of(p), points_);
   }
   // +1 strictly inside P, 0 on its boundary, -1 outside.
   int in_polygon(const IPoint& q) const {
@@ -199,14 +199,24 @@ class Nudge {
     my_ /= m;
   }
 
-  // Every point target() may look at, to be located beforehand.
-  void candidates(std::vector<IPoint>& out) const {
+  // The points step_inside() looks at, and those target() may look at
+  // besides, to be located beforehand.
+  void neighbours(std::vector<IPoint>& out) const {
     for (i64 dx = -1; dx <= 1; ++dx)
       for (i64 dy = -1; dy <= 1; ++dy)
         if (dx != 0 || dy != 0) out.push_back({v_.x + dx, v_.y + dy});
+  }
+  void candidates(std::vector<IPoint>& out) const {
+    neighbours(out);
     for (const double side : {1.0, -1.0})
       for (double len = 2; len <= std::min(kMaxSteps, shortest_ / 4); len *= 2)
         out.push_back({v_.x + std::llround(side * mx_ * len), v_.y + std::llround(side * my_ * len)});
+  }
+
+  // The neighbour target() tries first, or v itself when none qualifies.
+  IPoint step_inside(const Locations& where) const {
+    where_ = &where;
+    return best_neighbour(true);
   }
 
   // The step, or v itself when none qualifies.
@@ -397,7 +407,19 @@ void separate_touching(IPolygon& p) {
       const IPoint at = ring_of(before, k)[static_cast<std::size_t>(i)];
       if (!moved.insert({at.x, at.y}).second) continue;
       nudges.emplace_back(*it, Nudge(k, ring_of(before, k), static_cast<std::size_t>(i), near[{k, i}]));
-      nudges.back().second.candidates(candidates);
+      nudges.back().second.neighbours(candidates);
+    }
+    // Most vertices step to a neighbour inside P: their neighbours are
+    // located first, and the further points only for the others.
+    std::vector<IPoint> steps(nudges.size());
+    {
+      const Locations near_points(before, std::move(candidates));
+      candidates.clear();
+      for (std::size_t j = 0; j < nudges.size(); ++j) {
+        steps[j] = nudges[j].second.step_inside(near_points);
+        if (steps[j] == ring_of(before, nudges[j].first.first)[static_cast<std::size_t>(nudges[j].first.second)])
+          nudges[j].second.candidates(candidates);
+      }
     }
     const Locations where(before, std::move(candidates));
     // A vertex no step can free stays where it is: the others still move, so
@@ -407,12 +429,13 @@ void separate_touching(IPolygon& p) {
     std::set<std::pair<i64, i64>> targets;
     std::set<std::pair<int, int>> far;  // vertices that stepped along the bisector
     auto key = [](const IPoint& q) { return std::pair{q.x, q.y}; };
-    for (const auto& [vertex, nudge] : nudges) {
+    for (std::size_t j = 0; j < nudges.size(); ++j) {
+      const auto& [vertex, nudge] = nudges[j];
       const auto [k, i] = vertex;
       const IRing& r = ring_of(before, k);
       const auto at = static_cast<std::size_t>(i);
       const IPoint v = r[at];
-      const IPoint to = nudge.target(where);
+      const IPoint to = steps[j] != v ? steps[j] : nudge.target(where);
       if (to == v) {
         if (!stuck) stuck.emplace("cannot separate boundaries that touch", k, i);
         continue;
@@ -518,32 +541,13 @@ std::vector<IPoint> contact_points(const IPolygon& p) {
   return at;
 }
 
-// Of the sorted points `at`, those within `reach` grid steps (in x and in y)
-// of one of `left`.
-std::vector<IPoint> near_any(const std::vector<IPoint>& at, const std::vector<IPoint>& left, i64 reach) {
-  std::vector<IPoint> out;
-  for (const IPoint& q : at) {
-    const bool near = std::any_of(
-        std::lower_bound(left.begin(), left.end(), IPoint{q.x - reach, std::numeric_limits<i64>::min()}, exact::lex_less),
-        std::upper_bound(left.begin(), left.end(), IPoint{q.x + reach, std::numeric_limits<i64>::max()}, exact::lex_less),
-        [&](const IPoint& l) { return std::abs(l.y - q.y) <= reach; });
-    if (near) out.push_back(q);
-  }
-  return out;
-}
-
 // Where nudging cannot open every contact (three or more rings meeting near one
 // point, or contacts closer than a grid step to each other), Clipper closes them
-// instead: P grows by a square of half-side `half` grid steps at each contact,
-// which fills the tips that touch and leaves a wall between the rings. Each
-// square adds at most (2 half)^2 square grid steps, i.e. about 1e-15 of P's area.
-// Every square overlaps P, so P stays one piece. Only the contacts near those
-// that nudging left (`left`, sorted) are closed: the others open again by
-// nudging, and a self-crossing ring of thousands of vertices, whose repair
-// has tens of thousands of contacts, keeps its size.
-IPolygon close_contacts(const IPolygon& p, i64 half, const std::vector<IPoint>& left) {
-  std::vector<IPoint> at = contact_points(p);
-  if (std::vector<IPoint> near = near_any(at, left, half + 4); !near.empty()) at = std::move(near);
+// instead: P grows by a square of half-side `half` grid steps at each point of
+// `at`, which fills the tips that touch and leaves a wall between the rings.
+// Each square adds at most (2 half)^2 square grid steps, i.e. about 1e-15 of P's
+// area. Every square overlaps P, so P stays one piece.
+IPolygon close_contacts(const IPolygon& p, i64 half, const std::vector<IPoint>& at) {
   std::vector<Piece> pieces = unite_with_squares(sweep::rings_of(p), at, half);
   if (pieces.size() != 1) throw GeometryError("cannot separate boundaries that touch");
   return IPolygon{std::move(pieces.front().outer), std::move(pieces.front().holes)};
@@ -581,13 +585,16 @@ InputError unseparable(const Grid& g, const IPolygon& p, const GeometryError& e)
 }
 
 // Contacts within one piece: nudged open, or closed with squares where
-// nudging cannot (see close_contacts), or refused. The squares start at four
-// grid steps: one-step squares around a vertex no step frees mostly left new
-// contacts (a random 2000-point ring needed a further pass of moves over all
-// its ~80,000 contacts), and four steps still change P by ~1e-14 of its area.
+// nudging cannot (see close_contacts), or refused. The steps nudging took
+// stay: only the contacts it left are closed, on P as nudged, and nudging
+// goes on from there (the repair of a random 2000-point ring has ~70,000
+// contacts, of which a handful need a square; starting over would redo every
+// step). The squares start at four grid steps: one-step squares around a
+// vertex no step frees mostly left new contacts, and four steps still change
+// P by ~1e-14 of its area; they grow fourfold while contacts remain.
 IPolygon open_contacts(const Grid& g, IPolygon ip) {
+  IPolygon opened = ip;
   for (i64 half = 4;; half *= 4) {
-    IPolygon opened = ip;
     bool nested = true;
     try {
       separate_touching(opened);
@@ -597,10 +604,16 @@ IPolygon open_contacts(const Grid& g, IPolygon ip) {
     } catch (const GeometryError& e) {
       if (half > 256) throw unseparable(g, opened, e);
       try {
-        // When nudging let a hole out of the outer ring, every contact is closed.
-        ip = close_contacts(ip, half, nested ? contact_points(opened) : std::vector<IPoint>{});
+        if (nested) {
+          opened = close_contacts(opened, half, contact_points(opened));
+        } else {
+          // Nudging let a hole out of the outer ring: its steps are undone
+          // and every contact of P is closed.
+          ip = close_contacts(ip, half, contact_points(ip));
+          opened = ip;
+        }
       } catch (const GeometryError& closing) {
-        throw unseparable(g, ip, closing);
+        throw unseparable(g, opened, closing);
       }
     }
   }
@@ -680,6 +693,7 @@ void canonical_order(IPolygon& ip) {
     return std::tie(a[0].x, a[0].y) < std::tie(b[0].x, b[0].y);
   });
 }
+
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
