@@ -179,10 +179,11 @@ std::vector<std::pair<int, int>> canonical_chords(const std::vector<CDT::Vertex_
 std::vector<VertexPair> cdt_diagonals(const Shape& shape, const SimplifiedPolygon& simplified) {
   std::vector<VertexRef> refs;
   CDT cdt;
-  // Each point is located from the face of the vertex inserted before it,
-  // its neighbour along the ring: CGAL's walk from an arbitrary face crosses
-  // O(sqrt n) triangles per point. The triangulation is the same.
-  CDT::Face_handle hint;
+  // Each point is located from a face of the vertex inserted before it, its
+  // neighbour along the ring: CGAL's walk from an arbitrary face crosses
+  // O(sqrt n) triangles per point. The triangulation is the same. (A vertex
+  // outlives the faces that constraints and flips replace.)
+  CDT::Vertex_handle previous;
   for (std::size_t k = 0; k < simplified.rings.size(); ++k) {
     const auto& ring = simplified.rings[k];
     std::vector<CDT::Vertex_handle> handles;
@@ -190,8 +191,9 @@ std::vector<VertexPair> cdt_diagonals(const Shape& shape, const SimplifiedPolygo
       const VertexRef v{static_cast<int>(k), i};
       const IPoint g = detail::grid_vertex(shape, v);
       // Grid integers are exact in double and keep CGAL's predicates exact.
+      const CDT::Face_handle hint = cdt.dimension() == 2 ? previous->face() : CDT::Face_handle();
       CDT::Vertex_handle h = cdt.insert(K::Point_2(static_cast<double>(g.x), static_cast<double>(g.y)), hint);
-      hint = h->face();
+      previous = h;
       if (h->info().id != -1) throw GeometryError("P~ repeats a vertex", static_cast<int>(k), i);
       h->info().id = static_cast<int>(refs.size());
       refs.push_back(v);
