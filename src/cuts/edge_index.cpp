@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "geometry/exact.hpp"
+
 namespace alphadecomp::detail {
 namespace {
 
@@ -22,6 +24,59 @@ std::uint64_t morton(std::uint64_t x, std::uint64_t y) {
 constexpr int kLeafEdges = 8;
 
 }  // namespace
+
+int EdgeIndex::edge_below_left(const IPoint& q) const {
+  using exact::i128;
+  // An edge spanning x = q.x from lo to hi (lo.x < hi.x): its height at q.x is
+  // num / den, and its slope rise / den.
+  struct Height {
+    i128 num, den, rise;
+  };
+  auto height = [&](const BoundaryEdge& e) {
+    const IPoint& lo = e.a.x < e.b.x ? e.a : e.b;
+    const IPoint& hi = e.a.x < e.b.x ? e.b : e.a;
+    const i128 den = hi.x - lo.x, rise = hi.y - lo.y;
+    return Height{static_cast<i128>(lo.y) * den + static_cast<i128>(q.x - lo.x) * rise, den, rise};
+  };
+  // Whether a lies above b just left of q.x: higher at q.x, or as high with
+  // the smaller slope.
+  auto above = [](const Height& a, const Height& b) {
+    const i128 l = a.num * b.den, r = b.num * a.den;
+    if (l != r) return l > r;
+    return a.rise * b.den < b.rise * a.den;
+  };
+  auto same = [](const Height& a, const Height& b) {
+    return a.num * b.den == b.num * a.den && a.rise * b.den == b.rise * a.den;
+  };
+  int best = -1;
+  Height top{};
+  double gap = INFINITY;  // q.y minus the best edge's height at q.x
+  Nearest near(*this, q);
+  int first = 0, count = 0;
+  double d = 0;
+  auto keep = [&](const Box& b) { return b.x0 < q.x && q.x <= b.x1 && b.y0 < q.y; };
+  while (near.next(keep, first, count, d)) {
+    // A leaf farther than the best edge's height below q holds no higher one.
+    if (d > gap * (1 + 1e-9) + 1) break;
+    for (int i = first; i < first + count; ++i) {
+      const BoundaryEdge& e = edges_[static_cast<std::size_t>(i)];
+      if (!(std::min(e.a.x, e.b.x) < q.x && q.x <= std::max(e.a.x, e.b.x))) continue;
+      const Height h = height(e);
+      if (h.num >= static_cast<i128>(q.y) * h.den) continue;  // not below q
+      if (best >= 0) {
+        if (same(h, top)) {
+          if (e.a.x < e.b.x) best = i;
+          continue;
+        }
+        if (!above(h, top)) continue;
+      }
+      best = i;
+      top = h;
+      gap = static_cast<double>(q.y) - static_cast<double>(h.num) / static_cast<double>(h.den);
+    }
+  }
+  return best;
+}
 
 EdgeIndex::EdgeIndex(const Shape& shape) : EdgeIndex(to_grid(shape.grid, shape.polygon)) {}
 

@@ -47,6 +47,15 @@ class EdgeIndex {
     });
   }
 
+  // The edge a ray straight down from just left of q meets first: of the
+  // edges with x0 < q.x <= x1 that pass below q there, the highest; of
+  // coincident ones, one directed towards +x (whose left side is above) when
+  // there is one. -1 when no edge lies below. No edge may pass through q.
+  // With the interior of every ring on its left, the region just left of q
+  // lies on the left of the returned edge exactly when it is directed +x.
+  // A nearest-first search: O(log n) for the edges near q, not the ray's length.
+  [[nodiscard]] int edge_below_left(const IPoint& q) const;
+
   // Calls f(id) for every edge whose box the closed segment pq meets (and
   // maybe others), until f returns true; returns whether it did.
   template <class F>

@@ -286,35 +286,20 @@ std::string check_touching(const IPolygon& g, const std::string& label, const Co
   return "";
 }
 
-// Each hole's first vertex lies inside the outer ring and in no other hole:
-// locate_ring() and inside_ring() on the rings whose edges a ray from it
-// crosses (through the component's edge index), the first offender in order.
+// Each hole lies inside the outer ring and in no other hole. The rings
+// neither meet nor touch (checked before), so it suffices that the point
+// just west of the hole's smallest vertex lies on the component's side (the
+// left, for every ring) of the edge a ray down from there meets first. The
+// first offender in order.
 std::string check_holes_inside(const IPolygon& g, const detail::EdgeIndex& index, const std::string& label) {
-  std::vector<Box> boxes;
-  for (const IRing& h : g.holes) boxes.push_back(box_of(h));
-  std::vector<int> crossed;
   for (std::size_t h = 0; h < g.holes.size(); ++h) {
-    const IPoint& q = g.holes[h][0];
-    bool on_outer = false;
-    crossed.clear();
-    index.along_ray(q, [&](int id) {
-      const detail::BoundaryEdge& e = index.edges()[static_cast<std::size_t>(id)];
-      if (e.boundary == 0 && on_closed_segment(e.a, e.b, q)) on_outer = true;
-      if ((e.a.y > q.y) != (e.b.y > q.y) && (orient(e.a, e.b, q) > 0) == (e.b.y > e.a.y)) crossed.push_back(e.boundary);
-    });
-    std::sort(crossed.begin(), crossed.end());
-    auto odd = [&](int k) {
-      const auto range = std::equal_range(crossed.begin(), crossed.end(), k);
-      return (range.second - range.first) % 2 == 1;
-    };
-    if (on_outer || !odd(0)) return label + ": hole " + std::to_string(h) + " is not inside its outer ring";
-    for (auto it = crossed.begin(); it != crossed.end(); it = std::upper_bound(it, crossed.end(), *it)) {
-      const auto o = static_cast<std::size_t>(*it - 1);
-      if (*it == 0 || o == h) continue;
-      const Box& b = boxes[o];
-      if (q.x < b.x0 || q.x > b.x1 || q.y < b.y0 || q.y > b.y1 || !odd(*it)) continue;
-      return label + ": hole " + std::to_string(h) + " lies inside hole " + std::to_string(o);
-    }
+    const IPoint q = *std::min_element(g.holes[h].begin(), g.holes[h].end(), lex_less);
+    const int id = index.edge_below_left(q);
+    if (id >= 0 && index.edges()[static_cast<std::size_t>(id)].a.x < index.edges()[static_cast<std::size_t>(id)].b.x)
+      continue;
+    const int k = id < 0 ? 0 : index.edges()[static_cast<std::size_t>(id)].boundary;
+    if (k == 0) return label + ": hole " + std::to_string(h) + " is not inside its outer ring";
+    return label + ": hole " + std::to_string(h) + " lies inside hole " + std::to_string(k - 1);
   }
   return "";
 }

@@ -210,27 +210,11 @@ int surrounding_face(const VertexTable& t, const std::vector<std::vector<int>>& 
   throw GeometryError("split: no face surrounds the hole group at vertex " + std::to_string(m));
 }
 
-struct Box {
-  i64 x0, y0, x1, y1;
-  bool contains(const IPoint& q) const { return x0 <= q.x && q.x <= x1 && y0 <= q.y && q.y <= y1; }
-};
-
 IRing grid_ring(const VertexTable& t, const std::vector<int>& ids) {
   IRing r;
   r.reserve(ids.size());
   for (int v : ids) r.push_back(t.pos[v]);
   return r;
-}
-
-Box box_of(const IRing& r) {
-  Box b{r[0].x, r[0].y, r[0].x, r[0].y};
-  for (const IPoint& q : r) {
-    b.x0 = std::min(b.x0, q.x);
-    b.y0 = std::min(b.y0, q.y);
-    b.x1 = std::max(b.x1, q.x);
-    b.y1 = std::max(b.y1, q.y);
-  }
-  return b;
 }
 
 Ring user_ring(const VertexTable& t, const std::vector<int>& ids) {
@@ -310,10 +294,8 @@ std::vector<Polygon> split(const Polygon& p, const std::vector<Cut>& cuts) {
     if (!is_hole[i]) component_faces.push_back(static_cast<int>(i));
   }
   std::vector<IRing> rings(f.rings.size());
-  std::vector<Box> boxes(f.rings.size());
   for (std::size_t i = 0; i < f.rings.size(); ++i) {
     rings[i] = grid_ring(t, f.rings[i]);
-    boxes[i] = box_of(rings[i]);
   }
   auto face_group = [&](int face) { return group[t.boundary_of[f.rings[face][0]]]; };
 
@@ -323,40 +305,37 @@ std::vector<Polygon> split(const Polygon& p, const std::vector<Cut>& cuts) {
     components[c].outer = user_ring(t, f.rings[component_faces[c]]);
     index_of[component_faces[c]] = static_cast<int>(c);
   }
-  // Faces of one group never nest inside each other, and those of different
-  // groups that contain the hole nest in a chain: keep the innermost. The
-  // faces around q are those an odd number of whose edges a ray from q to
-  // the right crosses (inside_ring()'s count), found through an index.
+  // The component around a group of holes holds the point just west of the
+  // group's smallest vertex q (see surrounding_face()): it is the face on the
+  // upper side of the edge a ray down from there meets first, every face
+  // being on the left of its own edges. That face may be another group's
+  // surrounding face: the group then lies in the component around that one.
   std::vector<detail::BoundaryEdge> face_edges;
-  for (int c : component_faces) {
-    const IRing& r = rings[static_cast<std::size_t>(c)];
+  for (std::size_t c = 0; c < f.rings.size(); ++c) {
+    const IRing& r = rings[c];
     for (std::size_t i = 0; i < r.size(); ++i)
-      face_edges.push_back({c, static_cast<int>(i), r[i], r[(i + 1) % r.size()]});
+      face_edges.push_back({static_cast<int>(c), static_cast<int>(i), r[i], r[(i + 1) % r.size()]});
   }
   const detail::EdgeIndex index(std::move(face_edges));
-  std::vector<int> around;
-  for (int h : hole_faces) {
-    const int g = face_group(h);
-    const IPoint q = t.pos[lowest[g]];
-    around.clear();
-    index.along_ray(q, [&](int id) {
-      const detail::BoundaryEdge& e = index.edges()[static_cast<std::size_t>(id)];
-      if ((e.a.y > q.y) != (e.b.y > q.y) && (orient(e.a, e.b, q) > 0) == (e.b.y > e.a.y)) around.push_back(e.boundary);
-    });
-    std::sort(around.begin(), around.end());
-    int best = -1;
-    for (std::size_t i = 0; i < around.size();) {
-      const int c = around[i];
-      std::size_t j = i;
-      while (j < around.size() && around[j] == c) ++j;
-      const bool inside = (j - i) % 2 == 1;
-      i = j;
-      if (!inside || face_group(c) == g || !boxes[c].contains(q)) continue;
-      if (best < 0 || inside_ring(rings[best], rings[c][0])) best = c;
+  std::vector<int> owner(p.boundary_count(), -1);  // component face around each group
+  auto owner_of = [&](int g) {
+    std::vector<int> chain;
+    while (owner[static_cast<std::size_t>(g)] < 0) {
+      if (chain.size() > hole_faces.size()) throw GeometryError("split: hole groups surround each other", g);
+      chain.push_back(g);
+      const int id = index.edge_below_left(t.pos[lowest[g]]);
+      const detail::BoundaryEdge* e = id < 0 ? nullptr : &index.edges()[static_cast<std::size_t>(id)];
+      if (e == nullptr || !(e->a.x < e->b.x)) throw GeometryError("split: a hole lies in no component", g);
+      if (!is_hole[static_cast<std::size_t>(e->boundary)]) {
+        owner[static_cast<std::size_t>(g)] = e->boundary;
+        break;
+      }
+      g = face_group(e->boundary);
     }
-    if (best < 0) throw GeometryError("split: a hole lies in no component", g);
-    components[index_of[best]].holes.push_back(user_ring(t, f.rings[h]));
-  }
+    for (int c : chain) owner[static_cast<std::size_t>(c)] = owner[static_cast<std::size_t>(g)];
+    return owner[static_cast<std::size_t>(g)];
+  };
+  for (int h : hole_faces) components[index_of[owner_of(face_group(h))]].holes.push_back(user_ring(t, f.rings[h]));
   canonical_order(components);
   return components;
 }
