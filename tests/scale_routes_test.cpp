@@ -10,8 +10,10 @@
 #include "alphadecomp/cuts.hpp"
 #include "alphadecomp/features.hpp"
 #include "alphadecomp/geometry.hpp"
+#include "cuts/edge_index.hpp"
 #include "cuts/internal.hpp"
 #include "decompose/steiner.hpp"
+#include "geometry/exact.hpp"
 #include "reference_routes.hpp"
 #include "scale_shapes.hpp"
 #include "select/model.hpp"
@@ -149,6 +151,84 @@ TEST(DynamicProgram, MatchesTheTableOfWholeStatesOnShapes) {
       const detail::SelectionModel model(p);
       ASSERT_TRUE(same(detail::select_dynamic_program(model, -1), reference::dp::select_dynamic_program(model, -1)))
           << s.polygon.vertex_count() << " vertices, tau " << tau;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace alphadecomp
+
+namespace alphadecomp {
+namespace {
+
+__extension__ typedef __int128 Wide;
+
+// The edge straight below just left of q by a scan over every edge, with
+// EdgeIndex::edge_below_left()'s rules; the height at q.x as a fraction.
+struct Below {
+  int id = -1;
+  Wide num = 0, den = 1, rise = 0;
+};
+Below below_by_scan(const std::vector<detail::BoundaryEdge>& edges, const IPoint& q) {
+  Below best;
+  for (int i = 0; i < static_cast<int>(edges.size()); ++i) {
+    const detail::BoundaryEdge& e = edges[static_cast<std::size_t>(i)];
+    if (!(std::min(e.a.x, e.b.x) < q.x && q.x <= std::max(e.a.x, e.b.x))) continue;
+    const IPoint& lo = e.a.x < e.b.x ? e.a : e.b;
+    const IPoint& hi = e.a.x < e.b.x ? e.b : e.a;
+    const Below h{i, Wide{lo.y} * (hi.x - lo.x) + Wide{q.x - lo.x} * (hi.y - lo.y), Wide{hi.x - lo.x}, Wide{hi.y - lo.y}};
+    if (h.num >= Wide{q.y} * h.den) continue;
+    if (best.id >= 0) {
+      const Wide l = h.num * best.den, r = best.num * h.den;
+      const Wide sl = h.rise * best.den, sr = best.rise * h.den;
+      if (l < r || (l == r && sl > sr)) continue;
+      if (l == r && sl == sr) {
+        if (e.a.x < e.b.x) best.id = i;
+        continue;
+      }
+    }
+    best = h;
+  }
+  return best;
+}
+
+bool on_an_edge(const std::vector<detail::BoundaryEdge>& edges, const IPoint& q) {
+  return std::any_of(edges.begin(), edges.end(), [&](const detail::BoundaryEdge& e) { return exact::on_segment(e.a, e.b, q); });
+}
+
+// split() and check() find the face around each hole from this edge.
+TEST(EdgeBelowLeft, MatchesTheScanOverEveryEdge) {
+  std::mt19937 rng(19);
+  for (unsigned seed = 1; seed <= 2; ++seed) {
+    for (const char* family : {"star-holes", "spiral-holes", "comb-holes", "blob-holes"}) {
+      SCOPED_TRACE(family);
+      const Shape s = normalize(bench::scale_shape(family, 800 * static_cast<int>(seed), seed));
+      const IPolygon g = to_grid(s.grid, s.polygon);
+      const detail::EdgeIndex index(g);
+      const auto& edges = index.edges();
+      std::vector<IPoint> queries;
+      for (const IRing& h : g.holes) queries.push_back(*std::min_element(h.begin(), h.end(), exact::lex_less));
+      std::int64_t x0 = g.outer[0].x, y0 = g.outer[0].y, x1 = x0, y1 = y0;
+      for (const IPoint& q : g.outer) x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+      std::uniform_int_distribution<std::int64_t> x(x0 - 2, x1 + 2), y(y0 - 2, y1 + 2);
+      for (int i = 0; i < 300; ++i) queries.push_back({x(rng), y(rng)});
+      // Points on the vertical line of a vertex, where the rules for edges ending there matter.
+      for (int i = 0; i < 100; ++i) {
+        const IPoint& v = edges[std::uniform_int_distribution<std::size_t>(0, edges.size() - 1)(rng)].a;
+        queries.push_back({v.x, y(rng)});
+      }
+      for (const IPoint& q : queries) {
+        if (on_an_edge(edges, q)) continue;
+        const int id = index.edge_below_left(q);
+        const Below want = below_by_scan(edges, q);
+        ASSERT_EQ(id < 0, want.id < 0) << q.x << " " << q.y;
+        if (id < 0) continue;
+        const detail::BoundaryEdge& got = edges[static_cast<std::size_t>(id)];
+        const detail::BoundaryEdge& ref = edges[static_cast<std::size_t>(want.id)];
+        // The same segment (coincident edges may differ), directed the same way along x.
+        EXPECT_EQ(std::minmax(got.a, got.b, exact::lex_less), std::minmax(ref.a, ref.b, exact::lex_less)) << q.x << " " << q.y;
+        EXPECT_EQ(got.a.x < got.b.x, ref.a.x < ref.b.x) << q.x << " " << q.y;
+      }
     }
   }
 }
