@@ -1,6 +1,7 @@
 // Exact angle predicates at a vertex of P, on the shape's integer grid, and a
 // lookup from vertices to pocket minima. Shared by the Section 5 stages.
 #pragma once
+#include <functional>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -143,6 +144,10 @@ class ProperDiagonals {
 // Every vertex u of P for which vu is a proper diagonal (ProperDiagonals),
 // ascending; found by a search that reaches little more than what v sees.
 std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v);
+// The same, only among the u for which wanted(u) holds (tested before the
+// exact test, which is the costly part).
+std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v,
+                                        const std::function<bool(VertexRef)>& wanted);
 
 // repair_cuts() with what does not depend on v built once by the caller.
 std::vector<Cut> repair_cuts(const Shape& shape, const FeatureIndex& index, const InvariantOrder& order,

@@ -10,6 +10,11 @@
 
 namespace alphadecomp::detail {
 std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v) {
+  return visible_vertices(shape, proper, v, [](VertexRef) { return true; });
+}
+
+std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v,
+                                        const std::function<bool(VertexRef)>& wanted) {
   const Corner c = corner(shape, v);
   const EdgeIndex& index = proper.index();
   const auto& edges = index.edges();
@@ -20,7 +25,8 @@ std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonal
       [&](int id) {
         const BoundaryEdge& e = edges[static_cast<std::size_t>(id)];
         const VertexRef u{e.boundary, e.index};
-        if (!(u == v) && c.inside(e.a - c.apex) && !horizon.hides(e.a) && proper(std::min(u, v), std::max(u, v)))
+        if (!(u == v) && c.inside(e.a - c.apex) && !horizon.hides(e.a) && wanted(u) &&
+            proper(std::min(u, v), std::max(u, v)))
           out.push_back(u);
         horizon.add(e.a, e.b);
       },

@@ -250,23 +250,19 @@ Cut diagonal(const Concavities& conc, VertexRef s, VertexRef t) {
 // upper bound for any later strength) reaches min_strength, in canonical
 // order, scored with that bound. A pair of minima is listed once.
 std::vector<Cut> candidates(const Shape& shape, const Concavities& conc, const PartCutOptions& o) {
-  const Polygon& p = shape.polygon;
   detail::ProperDiagonals proper(shape);
   std::vector<Cut> out;
+  // The vertices v sees, found by a search that costs about what v sees
+  // rather than a test of every vertex.
   for (VertexRef v : conc.minima()) {
-    for (std::size_t k = 0; k < p.boundary_count(); ++k) {
-      for (std::size_t i = 0; i < p.boundary(k).size(); ++i) {
-        const VertexRef w{static_cast<int>(k), static_cast<int>(i)};
-        if (w == v || (conc.at(w) > 0 && w < v)) continue;
-        const double length = conc.length(v, w);
-        if (length < o.min_length) continue;
-        const double bound = (conc.at(v) + conc.at(w)) / length;
-        if (!(bound >= o.min_strength)) continue;
-        if (!proper(std::min(v, w), std::max(v, w))) continue;
-        Cut c = diagonal(conc, v, w);
-        c.score = bound;
-        out.push_back(c);
-      }
+    auto bound = [&](VertexRef w) { return (conc.at(v) + conc.at(w)) / conc.length(v, w); };
+    auto wanted = [&](VertexRef w) {
+      return !(w == v || (conc.at(w) > 0 && w < v)) && conc.length(v, w) >= o.min_length && bound(w) >= o.min_strength;
+    };
+    for (VertexRef w : detail::visible_vertices(shape, proper, v, wanted)) {
+      Cut c = diagonal(conc, v, w);
+      c.score = bound(w);
+      out.push_back(c);
     }
   }
   std::sort(out.begin(), out.end(), [](const Cut& a, const Cut& b) { return std::pair(a.from, a.to) < std::pair(b.from, b.to); });
