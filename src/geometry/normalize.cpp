@@ -541,13 +541,32 @@ std::vector<IPoint> contact_points(const IPolygon& p) {
   return at;
 }
 
+// Of the sorted points `at`, those within `reach` grid steps (in x and in y)
+// of one of `left`.
+std::vector<IPoint> near_any(const std::vector<IPoint>& at, const std::vector<IPoint>& left, i64 reach) {
+  std::vector<IPoint> out;
+  for (const IPoint& q : at) {
+    const bool near = std::any_of(
+        std::lower_bound(left.begin(), left.end(), IPoint{q.x - reach, std::numeric_limits<i64>::min()}, exact::lex_less),
+        std::upper_bound(left.begin(), left.end(), IPoint{q.x + reach, std::numeric_limits<i64>::max()}, exact::lex_less),
+        [&](const IPoint& l) { return std::abs(l.y - q.y) <= reach; });
+    if (near) out.push_back(q);
+  }
+  return out;
+}
+
 // Where nudging cannot open every contact (three or more rings meeting near one
 // point, or contacts closer than a grid step to each other), Clipper closes them
-// instead: P grows by a square of half-side `half` grid steps at each point of
-// `at`, which fills the tips that touch and leaves a wall between the rings.
-// Each square adds at most (2 half)^2 square grid steps, i.e. about 1e-15 of P's
-// area. Every square overlaps P, so P stays one piece.
-IPolygon close_contacts(const IPolygon& p, i64 half, const std::vector<IPoint>& at) {
+// instead: P grows by a square of half-side `half` grid steps at each contact,
+// which fills the tips that touch and leaves a wall between the rings. Each
+// square adds at most (2 half)^2 square grid steps, i.e. about 1e-15 of P's area.
+// Every square overlaps P, so P stays one piece. Only the contacts near those
+// that nudging left (`left`, sorted) are closed: the others open again by
+// nudging, and a self-crossing ring of thousands of vertices, whose repair
+// has tens of thousands of contacts, keeps its size.
+IPolygon close_contacts(const IPolygon& p, i64 half, const std::vector<IPoint>& left) {
+  std::vector<IPoint> at = contact_points(p);
+  if (std::vector<IPoint> near = near_any(at, left, half + 4); !near.empty()) at = std::move(near);
   std::vector<Piece> pieces = unite_with_squares(sweep::rings_of(p), at, half);
   if (pieces.size() != 1) throw GeometryError("cannot separate boundaries that touch");
   return IPolygon{std::move(pieces.front().outer), std::move(pieces.front().holes)};
@@ -585,16 +604,13 @@ InputError unseparable(const Grid& g, const IPolygon& p, const GeometryError& e)
 }
 
 // Contacts within one piece: nudged open, or closed with squares where
-// nudging cannot (see close_contacts), or refused. The steps nudging took
-// stay: only the contacts it left are closed, on P as nudged, and nudging
-// goes on from there (the repair of a random 2000-point ring has ~70,000
-// contacts, of which a handful need a square; starting over would redo every
-// step). The squares start at four grid steps: one-step squares around a
-// vertex no step frees mostly left new contacts, and four steps still change
-// P by ~1e-14 of its area; they grow fourfold while contacts remain.
+// nudging cannot (see close_contacts), or refused. The squares start at four
+// grid steps: one-step squares around a vertex no step frees mostly left new
+// contacts (a random 2000-point ring needed a further pass of moves over all
+// its ~80,000 contacts), and four steps still change P by ~1e-14 of its area.
 IPolygon open_contacts(const Grid& g, IPolygon ip) {
-  IPolygon opened = ip;
   for (i64 half = 4;; half *= 4) {
+    IPolygon opened = ip;
     bool nested = true;
     try {
       separate_touching(opened);
@@ -604,16 +620,10 @@ IPolygon open_contacts(const Grid& g, IPolygon ip) {
     } catch (const GeometryError& e) {
       if (half > 256) throw unseparable(g, opened, e);
       try {
-        if (nested) {
-          opened = close_contacts(opened, half, contact_points(opened));
-        } else {
-          // Nudging let a hole out of the outer ring: its steps are undone
-          // and every contact of P is closed.
-          ip = close_contacts(ip, half, contact_points(ip));
-          opened = ip;
-        }
+        // When nudging let a hole out of the outer ring, every contact is closed.
+        ip = close_contacts(ip, half, nested ? contact_points(opened) : std::vector<IPoint>{});
       } catch (const GeometryError& closing) {
-        throw unseparable(g, opened, closing);
+        throw unseparable(g, ip, closing);
       }
     }
   }
@@ -693,7 +703,6 @@ void canonical_order(IPolygon& ip) {
     return std::tie(a[0].x, a[0].y) < std::tie(b[0].x, b[0].y);
   });
 }
-
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
