@@ -138,7 +138,7 @@ class Locations {
   Locations(const IPolygon& p, std::vector<IPoint> points) : points_(std::move(points)) {
     std::sort(points_.begin(), points_.end(), exact::lex_less);
     points_.erase(std::unique(points_.begin(), points_.end()), points_.end());
-    found_ = sweep::locate(sweep::rings_of(p), points_);
+    if (!points_.empty()) found_ = sweep::locate(sweep::rings_of(p), points_);
   }
   // +1 strictly inside P, 0 on its boundary, -1 outside.
   int in_polygon(const IPoint& q) const {
@@ -199,14 +199,24 @@ class Nudge {
     my_ /= m;
   }
 
-  // Every point target() may look at, to be located beforehand.
-  void candidates(std::vector<IPoint>& out) const {
+  // The points step_inside() looks at, and those target() may look at
+  // besides, to be located beforehand.
+  void neighbours(std::vector<IPoint>& out) const {
     for (i64 dx = -1; dx <= 1; ++dx)
       for (i64 dy = -1; dy <= 1; ++dy)
         if (dx != 0 || dy != 0) out.push_back({v_.x + dx, v_.y + dy});
+  }
+  void candidates(std::vector<IPoint>& out) const {
+    neighbours(out);
     for (const double side : {1.0, -1.0})
       for (double len = 2; len <= std::min(kMaxSteps, shortest_ / 4); len *= 2)
         out.push_back({v_.x + std::llround(side * mx_ * len), v_.y + std::llround(side * my_ * len)});
+  }
+
+  // The neighbour target() tries first, or v itself when none qualifies.
+  IPoint step_inside(const Locations& where) const {
+    where_ = &where;
+    return best_neighbour(true);
   }
 
   // The step, or v itself when none qualifies.
@@ -397,7 +407,19 @@ void separate_touching(IPolygon& p) {
       const IPoint at = ring_of(before, k)[static_cast<std::size_t>(i)];
       if (!moved.insert({at.x, at.y}).second) continue;
       nudges.emplace_back(*it, Nudge(k, ring_of(before, k), static_cast<std::size_t>(i), near[{k, i}]));
-      nudges.back().second.candidates(candidates);
+      nudges.back().second.neighbours(candidates);
+    }
+    // Most vertices step to a neighbour inside P: their neighbours are
+    // located first, and the further points only for the others.
+    std::vector<IPoint> steps(nudges.size());
+    {
+      const Locations near_points(before, std::move(candidates));
+      candidates.clear();
+      for (std::size_t j = 0; j < nudges.size(); ++j) {
+        steps[j] = nudges[j].second.step_inside(near_points);
+        if (steps[j] == ring_of(before, nudges[j].first.first)[static_cast<std::size_t>(nudges[j].first.second)])
+          nudges[j].second.candidates(candidates);
+      }
     }
     const Locations where(before, std::move(candidates));
     // A vertex no step can free stays where it is: the others still move, so
@@ -407,12 +429,13 @@ void separate_touching(IPolygon& p) {
     std::set<std::pair<i64, i64>> targets;
     std::set<std::pair<int, int>> far;  // vertices that stepped along the bisector
     auto key = [](const IPoint& q) { return std::pair{q.x, q.y}; };
-    for (const auto& [vertex, nudge] : nudges) {
+    for (std::size_t j = 0; j < nudges.size(); ++j) {
+      const auto& [vertex, nudge] = nudges[j];
       const auto [k, i] = vertex;
       const IRing& r = ring_of(before, k);
       const auto at = static_cast<std::size_t>(i);
       const IPoint v = r[at];
-      const IPoint to = nudge.target(where);
+      const IPoint to = steps[j] != v ? steps[j] : nudge.target(where);
       if (to == v) {
         if (!stuck) stuck.emplace("cannot separate boundaries that touch", k, i);
         continue;
