@@ -1,5 +1,5 @@
-// Peak heap of the whole pipeline against the size of the input (issue 9:
-// "memory stays linear in the size of the input"). Two families that need no
+// Peak heap of the whole pipeline against the size of the input: memory
+// stays linear in the size of the input. Two families that need no
 // data folder:
 //   BM_StarMemory/N   a star polygon of N vertices with random radii (outer
 //                     boundary only: every vertex can be a pocket vertex);

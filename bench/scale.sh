@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The scale benchmark (issue 19): every stage on generated shapes of growing
+# The scale benchmark: every stage on generated shapes of growing
 # size, each in its own process (build/scale_bench), and the command-line tool
 # on the same inputs as a user runs it; then the table, the log-log plot
 # (docs/scale.svg) and the fitted slopes (docs/performance.md, between the
@@ -73,7 +73,7 @@ for family in $families; do
   done
 done
 
-# The issue's absolute targets that are not in the families above: a
+# The absolute targets that are not in the families above: a
 # 2000 x 2000 traced mask, and 2000 random points joined into one ring.
 if [[ $cli == 1 && $cli_max == 0 ]]; then
   echo "== targets" >&2

@@ -1,5 +1,5 @@
 // Every stage of the pipeline on one generated shape, each timed on its own
-// (issue 19: "every later stage measured at scale"). One run per process, so
+// (every later stage measured at scale). One run per process, so
 // that the peak RSS belongs to that input:
 //
 //   scale_bench FAMILY N [--seed S] [--normalize] [--verify] [--tau T] [--write FILE [--only-write]]

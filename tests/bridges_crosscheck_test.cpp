@@ -1,4 +1,4 @@
-// Issue 3: the two bridge engines must agree. The medial-axis engine (Boost
+// The two bridge engines must agree. The medial-axis engine (Boost
 // Voronoi) and the convolution engine (the paper's route) share no code
 // beyond normalize(), so agreement on real silhouettes and on random polygons
 // is strong evidence that both are right.

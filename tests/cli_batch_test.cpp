@@ -1,4 +1,4 @@
-// `alphadecomp batch` as a person meets it (issue 6): the gallery rendered by
+// `alphadecomp batch` as a person meets it: the gallery rendered by
 // headless Chromium from disk, the --compare page of the paper's Fig. 10, and
 // Ctrl-C in the middle of a long batch leaving complete, valid files.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The command line on hostile input and options (issue 17): usage errors are
+// The command line on hostile input and options: usage errors are
 // exit 2 with one short line, limits name the option that raises them, the
 // outputs of a run are written together or not at all and never replace the
 // input, and every file name survives the gallery, the CSV and the explorer.

@@ -1,6 +1,6 @@
 // The decomposition checker on every shape the project has: the built-in
 // samples, every ACD2D polygon and every MPEG-7 image, each with every
-// intolerable pocket minimum resolved (issue 5).
+// intolerable pocket minimum resolved.
 #include <gtest/gtest.h>
 
 #include <algorithm>

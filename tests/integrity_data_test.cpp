@@ -1,5 +1,5 @@
 // Nothing lost, on real data: the components of every shape add up to the
-// shape (issue 17, "Silent data loss"). Skips without the shared data.
+// shape: normalisation loses no lobe. Skips without the shared data.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// Degenerate geometry through the whole pipeline (issue 9). Every case
+// Degenerate geometry through the whole pipeline. Every case
 // normalises, decomposes with the default options and insists that check()
 // accepts the result; some also compare against a clean copy of the shape.
 #include <gtest/gtest.h>

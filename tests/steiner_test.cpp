@@ -156,7 +156,7 @@ TEST(Steiner, IsDeterministic) {
   EXPECT_EQ(a.refined.outer, b.refined.outer);
 }
 
-// Issue 5: every intolerable pocket minimum is resolved, on every shape of the
+// Every intolerable pocket minimum is resolved, on every shape of the
 // paper's classes (Figs. 11-15), and check() accepts each decomposition.
 TEST(SteinerData, PaperClassesResolveEveryIntolerableMinimum) {
   ALPHADECOMP_REQUIRE_DATA("mpeg7");

@@ -113,7 +113,7 @@ TEST(Symmetry, RandomPixelBlobsKeepCountsAndConcavities) {
   }
 }
 
-// The example: mirrored, apple-1 had 4 components instead of 3 (top
+// The case that showed it: mirrored, apple-1 had 4 components instead of 3 (top
 // concavity 0.185558 instead of 0.19023).
 TEST(SymmetryData, AppleOneKeepsThreeComponentsInEveryOrientation) {
   ALPHADECOMP_REQUIRE_DATA("mpeg7");

@@ -1,4 +1,4 @@
-// Binary image reading and tracing (issue 2, "Binary images").
+// Binary image reading and tracing.
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>

@@ -1,5 +1,5 @@
-// Reading polygons from files and writing them back (issue 2, "Inputs" and
-// "Outputs"). Readers return the polygons as written, without repair: closing
+// Reading polygons from files and writing them back, inputs and outputs.
+// Readers return the polygons as written, without repair: closing
 // repeated vertices are dropped, nothing else is changed. normalize() does the
 // rest. Every reader throws InputError (file, line, vertex) on malformed input
 // and never anything else; see docs/formats.md for what each format accepts.

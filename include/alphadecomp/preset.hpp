@@ -1,6 +1,6 @@
 // Named sets of parameters. `paper` is the paper's alpha-decomposition with
 // its published parameters (alpha in [0.05, 1], tau = 0.05 of D, the knapsack
-// DP); `natural` extends it towards the cuts people make (issue 18). Every
+// DP); `natural` extends it towards the cuts people make. Every
 // front end (CLI, batch, explore, eval, Python) starts from a preset and puts
 // the options the user gives explicitly over it.
 #pragma once
