@@ -69,25 +69,9 @@ int EdgeTree::build(int first, int count) {
 
 
 bool EdgeTree::any_within(Point p, double radius) const {
-  if (nodes_.empty() || !(radius > 0)) return false;
+  if (!(radius > 0)) return false;
   const double r2 = radius * radius;
-  Entry stack[128];
-  int top = 0;
-  stack[top++] = {0, box_distance2(nodes_[0].box, p)};
-  while (top > 0) {
-    const Entry entry = stack[--top];
-    if (entry.d2 >= r2) continue;
-    const Node& node = nodes_[static_cast<std::size_t>(entry.node)];
-    if (node.count > 0) {
-      for (int k = node.first; k < node.first + node.count; ++k) {
-        const Segment& e = segments_[static_cast<std::size_t>(k)];
-        if (e.distance2(p) < r2) return true;
-      }
-      continue;
-    }
-    push_children(node, p, r2, stack, top);
-  }
-  return false;
+  return !visit_near(p, r2, [&](int k) { return !(segments_[static_cast<std::size_t>(k)].distance2(p) < r2); });
 }
 
 int EdgeTree::blocker(Point p, double inner, const Cover& cover) const {
@@ -118,69 +102,43 @@ int EdgeTree::blocker(Point p, double inner, const Cover& cover) const {
 }
 
 bool EdgeTree::within(Point p, double radius, std::size_t cap, std::vector<int>& out) const {
-  if (nodes_.empty()) return true;
   const double r2 = radius * radius;
   const std::size_t start = out.size();
-  Entry stack[128];
-  int top = 0;
-  stack[top++] = {0, box_distance2(nodes_[0].box, p)};
-  while (top > 0) {
-    const Entry entry = stack[--top];
-    if (entry.d2 >= r2) continue;
-    const Node& node = nodes_[static_cast<std::size_t>(entry.node)];
-    if (node.count > 0) {
-      for (int k = node.first; k < node.first + node.count; ++k) {
-        const Segment& e = segments_[static_cast<std::size_t>(k)];
-        if (e.distance2(p) >= r2) continue;
-        out.push_back(order_[static_cast<std::size_t>(k)]);
-        if (out.size() - start > cap) return false;
-      }
-      continue;
-    }
-    // When the cap is hit, the edges found are the near ones.
-    push_children(node, p, r2, stack, top);
-  }
-  return true;
+  // When the cap is hit, the edges found are the near ones.
+  return visit_near(p, r2, [&](int k) {
+    if (segments_[static_cast<std::size_t>(k)].distance2(p) >= r2) return true;
+    out.push_back(order_[static_cast<std::size_t>(k)]);
+    return out.size() - start <= cap;
+  });
 }
 
 EdgeTree::Near EdgeTree::near(Point p, double reject, double radius, std::size_t cap, const int* skip, int stamp,
                               std::vector<int>& out, const Cover* cover, int* rejector) const {
-  if (nodes_.empty()) return Near::Complete;
   const double reject2 = reject > 0 ? reject * reject : -1.0;
   double r2 = radius * radius;
   const double collect2 = r2;
   bool capped = false;
   const std::size_t start = out.size();
-  Entry stack[128];
-  int top = 0;
-  stack[top++] = {0, box_distance2(nodes_[0].box, p)};
-  while (top > 0) {
-    const Entry entry = stack[--top];
-    if (entry.d2 >= r2) continue;
-    const Node& node = nodes_[static_cast<std::size_t>(entry.node)];
-    if (node.count > 0) {
-      for (int k = node.first; k < node.first + node.count; ++k) {
-        const Segment& e = segments_[static_cast<std::size_t>(k)];
-        const double d2 = e.distance2(p);
-        const int j = order_[static_cast<std::size_t>(k)];
-        if (d2 < reject2 || (!capped && cover != nullptr && d2 < collect2 && cover->by(e.a, e.b))) {
-          if (rejector != nullptr) *rejector = j;
-          return Near::Reject;
-        }
-        if (capped || d2 >= r2 || skip[j] == stamp || (cover != nullptr && cover->clears(e.a, e.b))) continue;
-        out.push_back(j);
-        if (out.size() - start > cap) {
-          // Enough edges to clip by; the rest of the search only looks
-          // for a reason to reject (by distance alone: a cover would keep
-          // the whole radius in the search).
-          capped = true;
-          r2 = reject2 > 0 ? reject2 : 0;
-        }
-      }
-      continue;
+  const bool rejected = !visit_near(p, r2, [&](int k) {
+    const Segment& e = segments_[static_cast<std::size_t>(k)];
+    const double d2 = e.distance2(p);
+    const int j = order_[static_cast<std::size_t>(k)];
+    if (d2 < reject2 || (!capped && cover != nullptr && d2 < collect2 && cover->by(e.a, e.b))) {
+      if (rejector != nullptr) *rejector = j;
+      return false;
     }
-    push_children(node, p, r2, stack, top);
-  }
+    if (capped || d2 >= r2 || skip[j] == stamp || (cover != nullptr && cover->clears(e.a, e.b))) return true;
+    out.push_back(j);
+    if (out.size() - start > cap) {
+      // Enough edges to clip by; the rest of the search only looks
+      // for a reason to reject (by distance alone: a cover would keep
+      // the whole radius in the search).
+      capped = true;
+      r2 = reject2 > 0 ? reject2 : 0;
+    }
+    return true;
+  });
+  if (rejected) return Near::Reject;
   return capped ? Near::Capped : Near::Complete;
 }
 

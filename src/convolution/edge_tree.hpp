@@ -100,6 +100,29 @@ class EdgeTree {
     if (near.d2 < r2) stack[top++] = near;
   }
 
+  // Calls leaf(k) for each slot k of the leaves whose boxes come closer than
+  // sqrt(r2) to p, nearer boxes first; stops, returning false, when leaf(k)
+  // returns false. r2 is read afresh at every box, so leaf may shrink it.
+  template <class Leaf>
+  bool visit_near(Point p, const double& r2, Leaf&& leaf) const {
+    if (nodes_.empty()) return true;
+    Entry stack[128];
+    int top = 0;
+    stack[top++] = {0, box_distance2(nodes_[0].box, p)};
+    while (top > 0) {
+      const Entry entry = stack[--top];
+      if (entry.d2 >= r2) continue;
+      const Node& node = nodes_[static_cast<std::size_t>(entry.node)];
+      if (node.count > 0) {
+        for (int k = node.first; k < node.first + node.count; ++k)
+          if (!leaf(k)) return false;
+        continue;
+      }
+      push_children(node, p, r2, stack, top);
+    }
+    return true;
+  }
+
   const LocalRing& ring_;
   std::vector<int> order_;
   std::vector<Box> edge_box_;

@@ -202,35 +202,40 @@ std::string html_page_head(const std::string& title, const std::string& extra_cs
   return out;
 }
 
-std::string gallery_page(const std::string& title, const std::vector<Tile>& tiles, const std::string& intro,
-                         const std::map<std::string, std::string>& group_summary) {
-  const auto groups = group_tiles(tiles);
+namespace {
+// A page of groups, each a section under the navigation between them; body
+// writes the inside of one group's section.
+template <class Item, class Body>
+std::string grouped_page(const std::string& title, const std::vector<Item>& items, const std::string& intro,
+                         Body&& body) {
+  const auto groups = group_tiles(items);
   std::string out = html_page_head(title);
   out += paragraphs(intro, nullptr);
   out += group_nav(groups);
-
   for (std::size_t i = 0; i < groups.size(); ++i) {
-    const auto& g = groups[i];
-    out += group_header(g, i);
-    if (auto it = group_summary.find(g.name); it != group_summary.end()) out += paragraphs(it->second, "summary");
-    out += "<div class=\"grid\">\n";
-    for (const Tile* t : g.tiles) out += tile_html(*t);
-    out += "</div>\n</section>\n";
+    out += group_header(groups[i], i);
+    body(groups[i], out);
+    out += "</section>\n";
   }
   out += "</body>\n</html>\n";
   return out;
+}
+}  // namespace
+
+std::string gallery_page(const std::string& title, const std::vector<Tile>& tiles, const std::string& intro,
+                         const std::map<std::string, std::string>& group_summary) {
+  return grouped_page(title, tiles, intro, [&](const Group<Tile>& g, std::string& out) {
+    if (auto it = group_summary.find(g.name); it != group_summary.end()) out += paragraphs(it->second, "summary");
+    out += "<div class=\"grid\">\n";
+    for (const Tile* t : g.tiles) out += tile_html(*t);
+    out += "</div>\n";
+  });
 }
 
 std::string comparison_page(const std::string& title, const std::vector<std::string>& columns,
                             const std::vector<ComparisonRow>& rows, const std::string& intro,
                             const std::map<std::string, std::vector<std::string>>& group_summary) {
-  const auto groups = group_tiles(rows);
-  std::string out = html_page_head(title);
-  out += paragraphs(intro, nullptr);
-  out += group_nav(groups);
-  for (std::size_t i = 0; i < groups.size(); ++i) {
-    const auto& g = groups[i];
-    out += group_header(g, i);
+  return grouped_page(title, rows, intro, [&](const Group<ComparisonRow>& g, std::string& out) {
     out += "<table class=\"compare\">\n<thead>\n<tr><th>shape</th>";
     for (const std::string& c : columns) out += "<th scope=\"col\">" + html_escape(c) + "</th>";
     out += "</tr>\n</thead>\n<tbody>\n";
@@ -245,10 +250,8 @@ std::string comparison_page(const std::string& title, const std::vector<std::str
       for (std::size_t c = 0; c < columns.size(); ++c) out += comparison_cell(c < r->cells.size() ? r->cells[c] : Tile{});
       out += "</tr>\n";
     }
-    out += "</tbody>\n</table>\n</section>\n";
-  }
-  out += "</body>\n</html>\n";
-  return out;
+    out += "</tbody>\n</table>\n";
+  });
 }
 
 }  // namespace alphadecomp
