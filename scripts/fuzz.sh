@@ -78,6 +78,15 @@ run_target() {
   local runs secs
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build/$t.log" | tail -1)
   secs=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$build/$t.log" | tail -1)
+  # With -fork, the parent prints no final stats, only its status lines: "#RUNS: ... time: SECSs".
+  if [ -z "$runs" ]; then
+    local last
+    last=$(grep -ao '#[0-9]*: cov: [^#]* time: [0-9]*s' "$build/$t.log" | tail -1 || true)
+    if [ -n "$last" ]; then
+      runs=$(sed 's/^#\([0-9]*\):.*/\1/' <<<"$last")
+      secs=$(sed 's/.* time: \([0-9]*\)s$/\1/' <<<"$last")
+    fi
+  fi
   local rate=?
   if [ -n "$runs" ] && [ -n "$secs" ] && [ "$secs" -gt 0 ]; then rate=$((runs / secs)); fi
   if [ $status -eq 0 ]; then
