@@ -33,6 +33,7 @@
 
 #include "alphadecomp/alphadecomp.hpp"
 #include "alphadecomp/cuts.hpp"
+#include "alphadecomp/part_cuts.hpp"
 #include "decompose/stages.hpp"
 #include "geometry/exact.hpp"
 #include "heap_counter.hpp"
@@ -229,6 +230,10 @@ int main(int argc, char** argv) {
         {"selection", clock.selection},   {"fallback", clock.leftovers},   {"split", clock.split}};
     for (const auto& [name, t] : steps) stages.add(name, t.cpu, t.wall, decompose_heap);
 
+    // The default preset's cut rule (natural) on the same features.
+    std::vector<Cut> parts;
+    stages.run("part_cuts", [&] { parts = part_cuts(shape, features, preset_options(Preset::Natural).decompose.parts); });
+
     std::string problem;
     stages.run("check", [&] { problem = check(shape, features, d, options); });
     if (!problem.empty()) {
@@ -258,6 +263,7 @@ int main(int argc, char** argv) {
     j["steiner"] = d.stats.steiner;
     j["backups"] = d.stats.backups;
     j["components"] = d.components.size();
+    j["part_cuts"] = parts.size();
     j["stages"] = stages.json();
     j["peak_rss_kb"] = peak_rss_kb();
     std::printf("%s\n", j.dump().c_str());

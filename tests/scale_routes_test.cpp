@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -42,6 +44,14 @@ std::vector<VertexRef> vertices(const Shape& s) {
   return out;
 }
 
+// The brute force: every vertex u for which vu is a proper diagonal, ascending.
+std::vector<VertexRef> seen_from(const detail::ProperDiagonals& proper, const std::vector<VertexRef>& all, VertexRef v) {
+  std::vector<VertexRef> out;
+  for (const VertexRef& u : all)
+    if (!(u == v) && proper(std::min(u, v), std::max(u, v))) out.push_back(u);
+  return out;
+}
+
 TEST(VisibleVertices, AreTheVerticesThatEndAProperDiagonal) {
   std::mt19937 rng(5);
   for (const Shape& s : shapes()) {
@@ -49,12 +59,54 @@ TEST(VisibleVertices, AreTheVerticesThatEndAProperDiagonal) {
     const std::vector<VertexRef> all = vertices(s);
     for (int trial = 0; trial < 12; ++trial) {
       const VertexRef v = all[std::uniform_int_distribution<std::size_t>(0, all.size() - 1)(rng)];
-      std::vector<VertexRef> expected;
-      for (const VertexRef& u : all)
-        if (!(u == v) && proper(std::min(u, v), std::max(u, v))) expected.push_back(u);
+      const std::vector<VertexRef> expected = seen_from(proper, all, v);
       ASSERT_EQ(detail::visible_vertices(s, proper, v), expected) << s.polygon.vertex_count() << " vertices, v " << v.boundary << "," << v.index;
     }
   }
+}
+
+// The walk over a triangulation of P against the same brute force: every
+// vertex, with no limit; within a limit, every vertex that near and none that
+// the brute force does not see.
+TEST(VisibleVertices, TheTriangulationWalkFindsTheSame) {
+  std::mt19937 rng(7);
+  auto all_wanted = [](VertexRef) { return true; };
+  for (const Shape& s : shapes()) {
+    const std::optional<detail::Triangulation> t = detail::triangulate(s);
+    ASSERT_TRUE(t.has_value()) << s.polygon.vertex_count() << " vertices";
+    const detail::ProperDiagonals proper(s);
+    const std::vector<VertexRef> all = vertices(s);
+    for (int trial = 0; trial < 16; ++trial) {
+      const VertexRef v = all[std::uniform_int_distribution<std::size_t>(0, all.size() - 1)(rng)];
+      const std::vector<VertexRef> expected = seen_from(proper, all, v);
+      ASSERT_EQ(detail::visible_vertices(*t, v, INFINITY, all_wanted), expected)
+          << s.polygon.vertex_count() << " vertices, v " << v.boundary << "," << v.index;
+      // A limit at the distance of a seen vertex, so that some lie on it.
+      if (expected.empty()) continue;
+      const IPoint o = detail::grid_vertex(s, v);
+      const IPoint far = detail::grid_vertex(s, expected[std::uniform_int_distribution<std::size_t>(0, expected.size() - 1)(rng)]);
+      const double limit = std::hypot(static_cast<double>(far.x - o.x), static_cast<double>(far.y - o.y));
+      const std::vector<VertexRef> near = detail::visible_vertices(*t, v, limit, all_wanted);
+      EXPECT_TRUE(std::includes(expected.begin(), expected.end(), near.begin(), near.end()));
+      for (const VertexRef& u : expected) {
+        const IPoint g = detail::grid_vertex(s, u);
+        const exact::i64 dx = g.x - o.x, dy = g.y - o.y, fx = far.x - o.x, fy = far.y - o.y;
+        if (dx * dx + dy * dy <= fx * fx + fy * fy) {
+          EXPECT_TRUE(std::binary_search(near.begin(), near.end(), u)) << "missed " << u.boundary << "," << u.index;
+        }
+      }
+    }
+  }
+}
+
+// Two vertices on one grid point (a hole touching the outline) leave P with
+// no triangulation; the part cuts then take the search.
+TEST(Triangulate, RefusesTwoVerticesOnOneGridPoint) {
+  Shape s;
+  s.polygon.outer = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  s.polygon.holes = {{{0, 0}, {4, 6}, {6, 4}}};
+  s.diameter = std::hypot(10.0, 10.0);
+  EXPECT_FALSE(detail::triangulate(s).has_value());
 }
 
 // Random proper diagonals that do not cross one another, as the cuts in the way.

@@ -1,5 +1,7 @@
 // The constrained Delaunay triangulation of P~ (the only file that includes
 // CGAL's triangulation): its diagonals are the potential cuts of Section 5.1.
+// Also the one of P itself, as plain arrays, for the visibility walk of the
+// part cuts (cuts/visibility.cpp).
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_face_base_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -11,6 +13,7 @@
 #include <deque>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <tuple>
 
 #include "alphadecomp/cuts.hpp"
@@ -233,6 +236,64 @@ std::vector<VertexPair> cdt_diagonals(const Shape& shape, const SimplifiedPolygo
       add(ring[static_cast<std::size_t>(i)], ring[static_cast<std::size_t>(j)]);
   }
   std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::optional<detail::Triangulation> detail::triangulate(const Shape& shape) {
+  const Polygon& p = shape.polygon;
+  Triangulation out;
+  CDT cdt;
+  CDT::Vertex_handle previous;
+  std::vector<CDT::Vertex_handle> handles;
+  for (std::size_t k = 0; k < p.boundary_count(); ++k) {
+    out.offset.push_back(static_cast<int>(out.point.size()));
+    const std::size_t first = handles.size();
+    for (std::size_t i = 0; i < p.boundary(k).size(); ++i) {
+      const IPoint g = grid_vertex(shape, {static_cast<int>(k), static_cast<int>(i)});
+      const CDT::Face_handle hint = cdt.dimension() == 2 ? previous->face() : CDT::Face_handle();
+      CDT::Vertex_handle h = cdt.insert(K::Point_2(static_cast<double>(g.x), static_cast<double>(g.y)), hint);
+      previous = h;
+      if (h->info().id != -1) return std::nullopt;  // two vertices on one grid point
+      h->info().id = static_cast<int>(out.point.size());
+      out.point.push_back(g);
+      out.vertex.push_back({static_cast<int>(k), static_cast<int>(i)});
+      handles.push_back(h);
+    }
+    for (std::size_t i = first; i < handles.size(); ++i)
+      cdt.insert_constraint(handles[i], handles[i + 1 < handles.size() ? i + 1 : first]);
+  }
+  out.offset.push_back(static_cast<int>(out.point.size()));
+  // A vertex CGAL added (where constraints cross or one runs through a
+  // vertex) means P is not simple on the grid: no triangulation of P then.
+  if (cdt.dimension() < 2 || cdt.number_of_vertices() != out.point.size()) return std::nullopt;
+  mark_domains(cdt);
+  std::vector<std::pair<int, CDT::Face_handle>> faces;
+  for (auto f : cdt.finite_face_handles())
+    if (f->info().in_domain())
+      faces.emplace_back(std::min({f->vertex(0)->info().id, f->vertex(1)->info().id, f->vertex(2)->info().id}), f);
+  std::stable_sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto f : cdt.all_face_handles()) f->info().index = -1;
+  for (std::size_t i = 0; i < faces.size(); ++i) faces[i].second->info().index = static_cast<int>(i);
+  out.triangles.reserve(faces.size());
+  for (const auto& [first, f] : faces) {
+    Triangulation::Triangle t{};
+    for (int i = 0; i < 3; ++i) {
+      t.corner[static_cast<std::size_t>(i)] = f->vertex(i)->info().id;
+      const CDT::Face_handle g = f->neighbor(i);
+      const bool open = !cdt.is_constrained({f, i}) && !cdt.is_infinite(g) && g->info().in_domain();
+      t.across[static_cast<std::size_t>(i)] = open ? g->info().index : -1;
+    }
+    out.triangles.push_back(t);
+  }
+  // Every edge of P is a constraint: a triangle across an open edge is in P.
+  out.fan_start.assign(out.point.size() + 1, 0);
+  for (const auto& t : out.triangles)
+    for (int v : t.corner) ++out.fan_start[static_cast<std::size_t>(v) + 1];
+  for (std::size_t i = 1; i < out.fan_start.size(); ++i) out.fan_start[i] += out.fan_start[i - 1];
+  out.fan.resize(static_cast<std::size_t>(out.fan_start.back()));
+  std::vector<int> fill(out.fan_start.begin(), out.fan_start.end() - 1);
+  for (std::size_t t = 0; t < out.triangles.size(); ++t)
+    for (int v : out.triangles[t].corner) out.fan[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = static_cast<int>(t);
   return out;
 }
 

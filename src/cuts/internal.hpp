@@ -3,6 +3,7 @@
 #pragma once
 #include <functional>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <iterator>
@@ -147,6 +148,37 @@ std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonal
 // The same, only among the u for which wanted(u) holds (tested before the
 // exact test, which is the costly part).
 std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v,
+                                        const std::function<bool(VertexRef)>& wanted);
+
+// A triangulation of P (the constrained Delaunay one of its edges), as plain
+// arrays: vertex ids run boundary by boundary (boundary k from offset[k]);
+// a triangle's corners are counter-clockwise, across[i] is the triangle
+// beyond the edge opposite corner i, or -1 where that edge is one of P's;
+// triangles are in the order of their first vertex id, so that neighbours
+// along P lie near in memory; fan lists the triangles at each vertex (those
+// of vertex i from fan_start[i]).
+struct Triangulation {
+  struct Triangle {
+    std::array<int, 3> corner;
+    std::array<int, 3> across;
+  };
+  std::vector<IPoint> point;
+  std::vector<VertexRef> vertex;
+  std::vector<int> offset;
+  std::vector<Triangle> triangles;
+  std::vector<int> fan_start, fan;
+  [[nodiscard]] int id(VertexRef v) const { return offset[static_cast<std::size_t>(v.boundary)] + v.index; }
+};
+// None when P is not simple on its grid (two vertices on one grid point, or
+// an edge through a vertex or across another).
+std::optional<Triangulation> triangulate(const Shape& shape);
+
+// The same vertices as visible_vertices(), found by walking the triangulation
+// from v: a wedge of sight is carried across open edges only, so every vertex
+// met strictly inside it is seen, and nothing beyond an edge of P is looked
+// at. Only vertices within max_distance of v (in grid units) are looked for;
+// wanted(u) filters them.
+std::vector<VertexRef> visible_vertices(const Triangulation& t, VertexRef v, double max_distance,
                                         const std::function<bool(VertexRef)>& wanted);
 
 // repair_cuts() with what does not depend on v built once by the caller.

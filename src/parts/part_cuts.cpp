@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <queue>
 #include <set>
 #include <string>
@@ -14,6 +15,7 @@
 #include "alphadecomp/cuts.hpp"
 #include "alphadecomp/errors.hpp"
 #include "cuts/internal.hpp"
+#include "geometry/exact.hpp"
 
 namespace alphadecomp {
 namespace {
@@ -54,6 +56,20 @@ class Concavities {
       minima_.push_back(v);
     }
     std::sort(minima_.begin(), minima_.end());
+    for (VertexRef v : minima_) corners_.push_back(detail::corner(shape, v));
+    grid_.resize(p.boundary_count());
+    for (std::size_t k = 0; k < p.boundary_count(); ++k)
+      for (const Point& q : p.boundary(k)) grid_[k].push_back(to_grid(shape.grid, q));
+  }
+  // The place of a minimum in minima().
+  [[nodiscard]] std::size_t slot(VertexRef v) const {
+    return static_cast<std::size_t>(std::lower_bound(minima_.begin(), minima_.end(), v) - minima_.begin());
+  }
+  // P's corner at a minimum.
+  [[nodiscard]] const detail::Corner& corner(VertexRef v) const { return corners_[slot(v)]; }
+  // grid_vertex(shape, v) of any vertex.
+  [[nodiscard]] const IPoint& grid(VertexRef v) const {
+    return grid_[static_cast<std::size_t>(v.boundary)][static_cast<std::size_t>(v.index)];
   }
   [[nodiscard]] double at(VertexRef v) const {
     return value_[static_cast<std::size_t>(v.boundary)][static_cast<std::size_t>(v.index)];
@@ -73,6 +89,8 @@ class Concavities {
   bool resolve_ends_;
   std::vector<std::vector<double>> value_;
   std::vector<VertexRef> minima_;
+  std::vector<detail::Corner> corners_;
+  std::vector<std::vector<IPoint>> grid_;
 };
 
 // c(v) for the diagonal from v towards w: v's concavity when the diagonal runs
@@ -80,25 +98,33 @@ class Concavities {
 // leave (there is at most one such angle), else 0. With resolve_ends, only
 // when it also splits that angle into two of at most pi (it resolves v), so
 // that a minimum takes one cut, not a fan of slivers along its own boundary.
-double end_concavity(const Shape& shape, const Concavities& conc, VertexRef v, VertexRef w,
+double end_concavity(const Shape& shape, const Concavities& conc, VertexRef v, const IPoint& w,
                      const std::vector<Cut>& made_at_v, bool resolve_ends) {
   const double c = conc.at(v);
   if (c == 0) return 0;
-  const auto wedge = made_at_v.empty() ? std::optional<detail::Corner>(detail::corner(shape, v))
+  const auto wedge = made_at_v.empty() ? std::optional<detail::Corner>(conc.corner(v))
                                        : detail::reflex_wedge(shape, v, made_at_v);
   if (!wedge) return 0;
-  const detail::IVec d = detail::grid_vertex(shape, w) - wedge->apex;
+  const detail::IVec d = w - wedge->apex;
   // With no cut made, v is a reflex vertex of P and every diagonal enters its angle.
   if (!made_at_v.empty() && !wedge->inside(d)) return 0;
   if (resolve_ends && !(detail::at_most_pi(wedge->out, d) && detail::at_most_pi(d, wedge->in))) return 0;
   return c;
 }
 
+// A diagonal with its ends on P's grid.
+struct GridCut {
+  VertexRef from, to;
+  IPoint a, b;
+  GridCut(const Concavities& conc, VertexRef s, VertexRef t) : from(s), to(t), a(conc.grid(s)), b(conc.grid(t)) {}
+};
+
 class MadeCuts {
  public:
-  explicit MadeCuts(const Shape& shape) : shape_(shape) {}
+  MadeCuts(const Shape& shape, const Concavities& conc) : shape_(shape), conc_(conc) {}
   void add(const Cut& c) {
     all_.push_back(c);
+    grid_.emplace_back(conc_, c.from, c.to);
     at_[c.from].push_back(c);
     at_[c.to].push_back(c);
     ends_[c.from.boundary].insert(c.from.index);
@@ -125,21 +151,41 @@ class MadeCuts {
     const auto it = at_.find(v);
     return it == at_.end() ? none : it->second;
   }
+  // diagonals_cross() with every made cut, on ends taken to the grid once.
+  // The cuts are tried from `hint` on, round to it; it is left at the one that crosses.
+  [[nodiscard]] bool crossed_by(const GridCut& c, std::size_t& hint) const {
+    auto cross = [&](const GridCut& m) {
+      if (c.from == m.from || c.from == m.to || c.to == m.from || c.to == m.to) return false;
+      return exact::segments_cross(c.a, c.b, m.a, m.b);
+    };
+    const std::size_t n = grid_.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = (hint + k) % n;
+      if (cross(grid_[i])) {
+        hint = i;
+        return true;
+      }
+    }
+    return false;
+  }
   [[nodiscard]] bool crossed_by(const Cut& c) const {
-    return std::any_of(all_.begin(), all_.end(), [&](const Cut& m) { return diagonals_cross(shape_, c, m); });
+    std::size_t hint = 0;
+    return crossed_by(GridCut(conc_, c.from, c.to), hint);
   }
   [[nodiscard]] const std::vector<Cut>& all() const { return all_; }
 
  private:
   const Shape& shape_;
+  const Concavities& conc_;
   std::vector<Cut> all_;
+  std::vector<GridCut> grid_;
   std::map<VertexRef, std::vector<Cut>> at_;
   std::map<int, std::set<int>> ends_;
 };
 
-double strength(const Shape& shape, const Concavities& conc, const Cut& c, const MadeCuts& made) {
-  const double cs = end_concavity(shape, conc, c.from, c.to, made.at(c.from), conc.resolve_ends());
-  const double ct = end_concavity(shape, conc, c.to, c.from, made.at(c.to), conc.resolve_ends());
+double strength(const Shape& shape, const Concavities& conc, const GridCut& c, const MadeCuts& made) {
+  const double cs = end_concavity(shape, conc, c.from, c.b, made.at(c.from), conc.resolve_ends());
+  const double ct = end_concavity(shape, conc, c.to, c.a, made.at(c.to), conc.resolve_ends());
   return (cs + ct) / conc.length(c.from, c.to);
 }
 
@@ -247,24 +293,44 @@ Cut diagonal(const Concavities& conc, VertexRef s, VertexRef t) {
 }
 
 // Every proper diagonal from a minimum whose strength with no cuts made (an
-// upper bound for any later strength) reaches min_strength, in canonical
-// order, scored with that bound. A pair of minima is listed once.
-std::vector<Cut> candidates(const Shape& shape, const Concavities& conc, const PartCutOptions& o) {
-  detail::ProperDiagonals proper(shape);
-  std::vector<Cut> out;
-  // The vertices v sees, found by a search that costs about what v sees
-  // rather than a test of every vertex.
+// upper bound for any later strength) reaches min_strength, as f(s, t, bound)
+// with s < t; a pair of minima is listed once. The vertices v sees come from
+// the walk over a triangulation of P (`walk`, when P has one) or from the
+// nearest-first search with the exact test of each vertex (check_part_cuts(),
+// which verifies the walk's answer that way).
+template <class F>
+void for_each_candidate(const Shape& shape, const Concavities& conc, const PartCutOptions& o,
+                        const detail::Triangulation* walk, F&& f) {
+  std::optional<detail::ProperDiagonals> proper;
+  if (!walk) proper.emplace(shape);
+  double deepest = 0;
+  for (VertexRef v : conc.minima()) deepest = std::max(deepest, conc.at(v));
+  std::vector<double> bounds;
   for (VertexRef v : conc.minima()) {
-    auto bound = [&](VertexRef w) { return (conc.at(v) + conc.at(w)) / conc.length(v, w); };
     auto wanted = [&](VertexRef w) {
-      return !(w == v || (conc.at(w) > 0 && w < v)) && conc.length(v, w) >= o.min_length && bound(w) >= o.min_strength;
+      if (w == v || (conc.at(w) > 0 && w < v)) return false;
+      const double length = conc.length(v, w);
+      return length >= o.min_length && (conc.at(v) + conc.at(w)) / length >= o.min_strength;
     };
-    for (VertexRef w : detail::visible_vertices(shape, proper, v, wanted)) {
-      Cut c = diagonal(conc, v, w);
-      c.score = bound(w);
-      out.push_back(c);
-    }
+    // The bound reaches min_strength only within (c(v) + c(w)) D / min_strength
+    // of v, and c(w) is at most the deepest minimum's concavity (in grid units;
+    // the walk allows for the rounding).
+    const double reach = (conc.at(v) + deepest) / o.min_strength * shape.diameter * shape.grid.scale;
+    const std::vector<VertexRef> seen =
+        walk ? detail::visible_vertices(*walk, v, reach, wanted) : detail::visible_vertices(shape, *proper, v, wanted);
+    for (VertexRef w : seen) f(std::min(v, w), std::max(v, w), (conc.at(v) + conc.at(w)) / conc.length(v, w));
   }
+}
+
+// The same candidates as cuts, in canonical order, scored with that bound.
+std::vector<Cut> candidates(const Shape& shape, const Concavities& conc, const PartCutOptions& o,
+                            const detail::Triangulation* walk) {
+  std::vector<Cut> out;
+  for_each_candidate(shape, conc, o, walk, [&](VertexRef s, VertexRef t, double bound) {
+    Cut c = diagonal(conc, s, t);
+    c.score = bound;
+    out.push_back(c);
+  });
   std::sort(out.begin(), out.end(), [](const Cut& a, const Cut& b) { return std::pair(a.from, a.to) < std::pair(b.from, b.to); });
   return out;
 }
@@ -275,9 +341,9 @@ double part_cut_strength(const Shape& shape, const FeatureSet& features, VertexR
                          const std::vector<Cut>& made, const PartCutOptions& options) {
   check_options(options);
   const Concavities conc(shape, features, options);
-  MadeCuts m(shape);
+  MadeCuts m(shape, conc);
   for (const Cut& c : made) m.add(c);
-  return strength(shape, conc, diagonal(conc, s, t), m);
+  return strength(shape, conc, GridCut(conc, std::min(s, t), std::max(s, t)), m);
 }
 
 std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const PartCutOptions& options,
@@ -285,7 +351,7 @@ std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const
   check_options(options);
   if (!(shape.diameter > 0)) throw InputError("shape has no diameter; normalise it first");
   const Concavities conc(shape, features, options);
-  const std::vector<Cut> cand = candidates(shape, conc, options);
+  const std::optional<detail::Triangulation> walk = detail::triangulate(shape);
   const BoundarySums sums(shape.polygon);
   const double least_area = options.min_part_area * sums.area();
   // A candidate's strength only falls as cuts are made (a made cut at v can
@@ -293,26 +359,43 @@ std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const
   // suffices: the top is re-scored, and made only when its score still holds.
   struct Entry {
     double strength;
-    int index;
+    VertexRef from, to;
     bool operator<(const Entry& o) const {
       if (strength != o.strength) return strength < o.strength;
-      return index > o.index;  // the earlier candidate first
+      return std::pair(from, to) > std::pair(o.from, o.to);  // the earlier candidate in canonical order first
     }
   };
-  std::priority_queue<Entry> queue;
-  for (std::size_t i = 0; i < cand.size(); ++i) queue.push({cand[i].score, static_cast<int>(i)});
-  MadeCuts made(shape);
-  while (!queue.empty()) {
-    const Entry e = queue.top();
-    queue.pop();
-    Cut c = cand[static_cast<std::size_t>(e.index)];
-    const double now = strength(shape, conc, c, made);
+  // The queue is the candidates sorted once, strongest first, merged with a
+  // heap of the re-scored ones: the same order as one heap of them all.
+  std::vector<Entry> fresh;
+  for_each_candidate(shape, conc, options, walk ? &*walk : nullptr,
+                     [&](VertexRef s, VertexRef t, double bound) { fresh.push_back({bound, s, t}); });
+  std::sort(fresh.begin(), fresh.end(), [](const Entry& a, const Entry& b) { return b < a; });
+  std::priority_queue<Entry> rescored;
+  std::size_t next = 0;
+  // The made cut that last crossed a candidate from each minimum: the likely
+  // one to cross the next (any crossing cut gives the same answer).
+  std::vector<std::size_t> last_crossing(conc.minima().size(), 0);
+  MadeCuts made(shape, conc);
+  while (next < fresh.size() || !rescored.empty()) {
+    Entry e;
+    if (next < fresh.size() && (rescored.empty() || rescored.top() < fresh[next])) {
+      e = fresh[next++];
+    } else {
+      e = rescored.top();
+      rescored.pop();
+    }
+    const GridCut g(conc, e.from, e.to);
+    // A made cut stays made, so a crossed candidate is out for good, whatever
+    // its strength: dropped before it is scored.
+    if (made.crossed_by(g, last_crossing[conc.slot(conc.at(e.from) > 0 ? e.from : e.to)])) continue;
+    const double now = strength(shape, conc, g, made);
     if (!(now >= options.min_strength)) continue;
     if (now < e.strength) {
-      queue.push({now, e.index});
+      rescored.push({now, e.from, e.to});
       continue;
     }
-    if (made.crossed_by(c)) continue;
+    Cut c = diagonal(conc, e.from, e.to);
     if (!keeps_parts(shape, sums, c, made, least_area)) continue;
     c.score = now;
     made.add(c);
@@ -320,7 +403,7 @@ std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const
   std::vector<Cut> out = made.all();
   std::sort(out.begin(), out.end(), [](const Cut& a, const Cut& b) { return std::pair(a.from, a.to) < std::pair(b.from, b.to); });
   if (stats) {
-    stats->candidates = static_cast<int>(cand.size());
+    stats->candidates = static_cast<int>(fresh.size());
     stats->made = static_cast<int>(out.size());
   }
   return out;
@@ -330,7 +413,7 @@ std::string check_part_cuts(const Shape& shape, const FeatureSet& features, cons
                             const PartCutOptions& options) {
   check_options(options);
   const Concavities conc(shape, features, options);
-  MadeCuts made(shape);
+  MadeCuts made(shape, conc);
   for (const Cut& c : cuts) {
     if (conc.at(c.from) == 0 && conc.at(c.to) == 0)
       return "part cut " + std::to_string(made.all().size()) + " joins two vertices that are no pocket minima";
@@ -339,10 +422,10 @@ std::string check_part_cuts(const Shape& shape, const FeatureSet& features, cons
   auto same = [](const Cut& a, const Cut& b) { return a.from == b.from && a.to == b.to; };
   const BoundarySums sums(shape.polygon);
   const double least_area = options.min_part_area * sums.area();
-  for (const Cut& c : candidates(shape, conc, options)) {
+  for (const Cut& c : candidates(shape, conc, options, nullptr)) {
     if (std::any_of(cuts.begin(), cuts.end(), [&](const Cut& m) { return same(m, c); })) continue;
     if (made.crossed_by(c)) continue;
-    const double s = strength(shape, conc, c, made);
+    const double s = strength(shape, conc, GridCut(conc, c.from, c.to), made);
     if (s >= options.min_strength && keeps_parts(shape, sums, c, made, least_area)) {
       return "part cut left out: the diagonal from vertex " + std::to_string(c.from.boundary) + ":" +
              std::to_string(c.from.index) + " to " + std::to_string(c.to.boundary) + ":" +
