@@ -146,9 +146,10 @@ class ProperDiagonals {
 // ascending; found by a search that reaches little more than what v sees.
 std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v);
 // The same, only among the u for which wanted(u) holds (tested before the
-// exact test, which is the costly part).
+// exact test, which is the costly part); `visited`, when given, grows by the
+// number of edges the search looked at.
 std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v,
-                                        const std::function<bool(VertexRef)>& wanted);
+                                        const std::function<bool(VertexRef)>& wanted, std::size_t* visited = nullptr);
 
 // A triangulation of P (the constrained Delaunay one of its edges), as plain
 // arrays: vertex ids run boundary by boundary (boundary k from offset[k]);

@@ -20,7 +20,7 @@ std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonal
 }
 
 std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v,
-                                        const std::function<bool(VertexRef)>& wanted) {
+                                        const std::function<bool(VertexRef)>& wanted, std::size_t* visited) {
   const Corner c = corner(shape, v);
   const EdgeIndex& index = proper.index();
   const auto& edges = index.edges();
@@ -31,6 +31,7 @@ std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonal
       [&](int id) {
         const BoundaryEdge& e = edges[static_cast<std::size_t>(id)];
         const VertexRef u{e.boundary, e.index};
+        if (visited) ++*visited;
         if (!(u == v) && c.inside(e.a - c.apex) && !horizon.hides(e.a) && wanted(u) &&
             proper(std::min(u, v), std::max(u, v)))
           out.push_back(u);

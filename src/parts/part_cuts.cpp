@@ -292,41 +292,61 @@ Cut diagonal(const Concavities& conc, VertexRef s, VertexRef t) {
   return c;
 }
 
+// How the vertices a minimum sees are found: always by the nearest-first
+// search with the exact test of each vertex (what check_part_cuts() uses, so
+// that it verifies the walk), or by the cheaper of that search and the walk
+// over a triangulation of P. Both find the same vertices.
+enum class Route { Search, Cheaper };
+
 // Every proper diagonal from a minimum whose strength with no cuts made (an
 // upper bound for any later strength) reaches min_strength, as f(s, t, bound)
-// with s < t; a pair of minima is listed once. The vertices v sees come from
-// the walk over a triangulation of P (`walk`, when P has one) or from the
-// nearest-first search with the exact test of each vertex (check_part_cuts(),
-// which verifies the walk's answer that way).
+// with s < t; a pair of minima is listed once.
 template <class F>
-void for_each_candidate(const Shape& shape, const Concavities& conc, const PartCutOptions& o,
-                        const detail::Triangulation* walk, F&& f) {
-  std::optional<detail::ProperDiagonals> proper;
-  if (!walk) proper.emplace(shape);
+void for_each_candidate(const Shape& shape, const Concavities& conc, const PartCutOptions& o, Route route, F&& f) {
+  const detail::ProperDiagonals proper(shape);
+  std::optional<detail::Triangulation> walk;
+  // The search costs about what hides the vertices v sees, which on some
+  // shapes (long spikes) is most of P for every minimum; the walk costs what
+  // v sees, after a triangulation of P that costs about as much as the search
+  // looking at 2n edges. So the search goes first, and once it has cost on
+  // average enough per minimum that all of them would cost more than that,
+  // P is triangulated and the rest walk.
+  constexpr double kTriangulation = 2;  // in edges looked at per vertex of P
+  std::size_t looked_at = 0, searched = 0;
+  bool may_walk = route == Route::Cheaper;
   double deepest = 0;
   for (VertexRef v : conc.minima()) deepest = std::max(deepest, conc.at(v));
-  std::vector<double> bounds;
   for (VertexRef v : conc.minima()) {
     auto wanted = [&](VertexRef w) {
       if (w == v || (conc.at(w) > 0 && w < v)) return false;
       const double length = conc.length(v, w);
       return length >= o.min_length && (conc.at(v) + conc.at(w)) / length >= o.min_strength;
     };
+    if (may_walk && !walk && searched > 0 &&
+        static_cast<double>(looked_at) / static_cast<double>(searched) * static_cast<double>(conc.minima().size()) >
+            kTriangulation * static_cast<double>(shape.polygon.vertex_count())) {
+      walk = detail::triangulate(shape);
+      may_walk = walk.has_value();  // none for P with two vertices on one grid point
+    }
     // The bound reaches min_strength only within (c(v) + c(w)) D / min_strength
     // of v, and c(w) is at most the deepest minimum's concavity (in grid units;
     // the walk allows for the rounding).
     const double reach = (conc.at(v) + deepest) / o.min_strength * shape.diameter * shape.grid.scale;
-    const std::vector<VertexRef> seen =
-        walk ? detail::visible_vertices(*walk, v, reach, wanted) : detail::visible_vertices(shape, *proper, v, wanted);
+    std::vector<VertexRef> seen;
+    if (walk) {
+      seen = detail::visible_vertices(*walk, v, reach, wanted);
+    } else {
+      seen = detail::visible_vertices(shape, proper, v, wanted, &looked_at);
+      ++searched;
+    }
     for (VertexRef w : seen) f(std::min(v, w), std::max(v, w), (conc.at(v) + conc.at(w)) / conc.length(v, w));
   }
 }
 
 // The same candidates as cuts, in canonical order, scored with that bound.
-std::vector<Cut> candidates(const Shape& shape, const Concavities& conc, const PartCutOptions& o,
-                            const detail::Triangulation* walk) {
+std::vector<Cut> candidates(const Shape& shape, const Concavities& conc, const PartCutOptions& o, Route route) {
   std::vector<Cut> out;
-  for_each_candidate(shape, conc, o, walk, [&](VertexRef s, VertexRef t, double bound) {
+  for_each_candidate(shape, conc, o, route, [&](VertexRef s, VertexRef t, double bound) {
     Cut c = diagonal(conc, s, t);
     c.score = bound;
     out.push_back(c);
@@ -351,7 +371,6 @@ std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const
   check_options(options);
   if (!(shape.diameter > 0)) throw InputError("shape has no diameter; normalise it first");
   const Concavities conc(shape, features, options);
-  const std::optional<detail::Triangulation> walk = detail::triangulate(shape);
   const BoundarySums sums(shape.polygon);
   const double least_area = options.min_part_area * sums.area();
   // A candidate's strength only falls as cuts are made (a made cut at v can
@@ -368,7 +387,7 @@ std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const
   // The queue is the candidates sorted once, strongest first, merged with a
   // heap of the re-scored ones: the same order as one heap of them all.
   std::vector<Entry> fresh;
-  for_each_candidate(shape, conc, options, walk ? &*walk : nullptr,
+  for_each_candidate(shape, conc, options, Route::Cheaper,
                      [&](VertexRef s, VertexRef t, double bound) { fresh.push_back({bound, s, t}); });
   std::sort(fresh.begin(), fresh.end(), [](const Entry& a, const Entry& b) { return b < a; });
   std::priority_queue<Entry> rescored;
@@ -422,7 +441,7 @@ std::string check_part_cuts(const Shape& shape, const FeatureSet& features, cons
   auto same = [](const Cut& a, const Cut& b) { return a.from == b.from && a.to == b.to; };
   const BoundarySums sums(shape.polygon);
   const double least_area = options.min_part_area * sums.area();
-  for (const Cut& c : candidates(shape, conc, options, nullptr)) {
+  for (const Cut& c : candidates(shape, conc, options, Route::Search)) {
     if (std::any_of(cuts.begin(), cuts.end(), [&](const Cut& m) { return same(m, c); })) continue;
     if (made.crossed_by(c)) continue;
     const double s = strength(shape, conc, GridCut(conc, c.from, c.to), made);
