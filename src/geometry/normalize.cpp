@@ -313,10 +313,12 @@ std::pair<IPoint, IPoint> edge_of(const sweep::Rings& rings, const EdgeRef& e) {
 // The contacts within a piece: edges that meet, and vertices within a grid
 // step of an edge, a gap the medial engine cannot resolve (see
 // sweep::close_pairs); both are opened the same way.
-std::vector<std::pair<EdgeRef, EdgeRef>> contact_pairs(const sweep::Rings& rings) {
-  sweep::Contacts c = sweep::contacts(rings);
+std::vector<std::pair<EdgeRef, EdgeRef>> contact_pairs(sweep::Contacts c) {
   c.meeting.insert(c.meeting.end(), c.close.begin(), c.close.end());
   return c.meeting;
+}
+std::vector<std::pair<EdgeRef, EdgeRef>> contact_pairs(const sweep::Rings& rings) {
+  return contact_pairs(sweep::contacts(rings));
 }
 
 // Of the endpoints f0, f1, e0, e1 (0..3), the one closest to the other
@@ -335,18 +337,37 @@ int endpoint_within_a_step(const IPoint& e0, const IPoint& e1, const IPoint& f0,
   return d[best] <= 1 ? best : -1;
 }
 
+// Whether an edge at one of the vertices `moved` crosses another edge of p:
+// one pass over the edges for each such vertex.
+bool moved_edges_cross(const IPolygon& p, const std::set<std::pair<int, int>>& moved) {
+  const sweep::Rings rings = sweep::rings_of(p);
+  for (const auto& [k, i] : moved) {
+    const int n = static_cast<int>(ring_of(p, k).size());
+    for (const EdgeRef e : {EdgeRef{k, (i + n - 1) % n}, EdgeRef{k, i}}) {
+      const auto [a, b] = edge_of(rings, e);
+      for (std::size_t r = 0; r < rings.size(); ++r)
+        for (std::size_t j = 0; j < rings[r]->size(); ++j) {
+          const auto [c, d] = edge_of(rings, EdgeRef{static_cast<int>(r), static_cast<int>(j)});
+          if (exact::segments_cross(a, b, c, d)) return true;
+        }
+    }
+  }
+  return false;
+}
+
 // Clipper's strictly simple output may still let rings touch: a hole at a
 // vertex of the outer ring, two holes at a corner, a vertex on another ring's
 // edge. Later stages need P simple (the medial axis needs the two sides of P
 // apart), so each touching vertex moves one grid step (2^-27 of the extent)
 // into P's interior angle there, which opens the contact into a neck.
-void separate_touching(IPolygon& p) {
+// `first` holds sweep::contacts() of p as it comes in.
+void separate_touching(IPolygon& p, const sweep::Contacts& first) {
   // Rounds go on while they leave fewer contacts than before (a vertex that
   // waits, or a new contact a step made, takes another); contacts that steps
   // only shuffle around end them.
   std::size_t fewest = std::numeric_limits<std::size_t>::max();
   for (int round = 0, idle = 0; round < 16 && idle < 3; ++round) {
-    const auto pairs = contact_pairs(sweep::rings_of(p));
+    const auto pairs = round == 0 ? contact_pairs(first) : contact_pairs(sweep::rings_of(p));
     idle = pairs.size() < fewest ? 0 : idle + 1;
     fewest = std::min(fewest, pairs.size());
     if (pairs.empty()) return;
@@ -449,8 +470,12 @@ void separate_touching(IPolygon& p) {
     // A step along the bisector can reach across an edge that is no part of
     // the contact: such a step is taken back (the vertex counts as stuck).
     // Steps to a neighbour need no check: each lands strictly inside P as it
-    // was, never where another vertex was.
-    for (bool undone = !far.empty(); undone;) {
+    // was, never where another vertex was. Only a crossing at an edge of a
+    // vertex in `far` undoes anything, so when a direct test of those few
+    // edges finds none, the sweep below would undo nothing and is skipped.
+    constexpr std::size_t kDirectTest = 16;  // far vertices, each a pass over the edges
+    const bool may_cross = far.size() > kDirectTest || moved_edges_cross(p, far);
+    for (bool undone = !far.empty() && may_cross; undone;) {
       undone = false;
       const sweep::Rings rings = sweep::rings_of(p);
       for (const auto& [e, f] : sweep::meeting_edges(rings, kEveryPair)) {
@@ -520,11 +545,11 @@ std::vector<Piece> unite_with_squares(const sweep::Rings& rings, const std::vect
   return pieces;
 }
 
-// The points where rings of p meet, and the vertices within a step of an edge.
-std::vector<IPoint> contact_points(const IPolygon& p) {
+// The points where rings of p meet, and the vertices within a step of an
+// edge, from sweep::contacts() of p.
+std::vector<IPoint> contact_points(const IPolygon& p, const sweep::Contacts& contacts) {
   const sweep::Rings rings = sweep::rings_of(p);
   std::vector<IPoint> at;
-  const sweep::Contacts contacts = sweep::contacts(rings);
   for (const auto& [e, f] : contacts.meeting) {
     const auto [a, b] = edge_of(rings, e);
     const auto [c, d] = edge_of(rings, f);
@@ -540,6 +565,8 @@ std::vector<IPoint> contact_points(const IPolygon& p) {
   at.erase(std::unique(at.begin(), at.end()), at.end());
   return at;
 }
+
+std::vector<IPoint> contact_points(const IPolygon& p) { return contact_points(p, sweep::contacts(sweep::rings_of(p))); }
 
 // Of the sorted points `at`, those within `reach` grid steps (in x and in y)
 // of one of `left`.
@@ -563,9 +590,10 @@ std::vector<IPoint> near_any(const std::vector<IPoint>& at, const std::vector<IP
 // Every square overlaps P, so P stays one piece. Only the contacts near those
 // that nudging left (`left`, sorted) are closed: the others open again by
 // nudging, and a self-crossing ring of thousands of vertices, whose repair
-// has tens of thousands of contacts, keeps its size.
-IPolygon close_contacts(const IPolygon& p, i64 half, const std::vector<IPoint>& left) {
-  std::vector<IPoint> at = contact_points(p);
+// has tens of thousands of contacts, keeps its size. `contacts` are
+// sweep::contacts() of p.
+IPolygon close_contacts(const IPolygon& p, const sweep::Contacts& contacts, i64 half, const std::vector<IPoint>& left) {
+  std::vector<IPoint> at = contact_points(p, contacts);
   if (std::vector<IPoint> near = near_any(at, left, half + 4); !near.empty()) at = std::move(near);
   std::vector<Piece> pieces = unite_with_squares(sweep::rings_of(p), at, half);
   if (pieces.size() != 1) throw GeometryError("cannot separate boundaries that touch");
@@ -611,9 +639,11 @@ InputError unseparable(const Grid& g, const IPolygon& p, const GeometryError& e)
 IPolygon open_contacts(const Grid& g, IPolygon ip) {
   for (i64 half = 4;; half *= 4) {
     IPolygon opened = ip;
+    // The contacts of ip, found once for the nudging and for the squares.
+    const sweep::Contacts contacts = sweep::contacts(sweep::rings_of(ip));
     bool nested = true;
     try {
-      separate_touching(opened);
+      separate_touching(opened, contacts);
       nested = false;
       require_nested(opened);
       return opened;
@@ -621,7 +651,7 @@ IPolygon open_contacts(const Grid& g, IPolygon ip) {
       if (half > 256) throw unseparable(g, opened, e);
       try {
         // When nudging let a hole out of the outer ring, every contact is closed.
-        ip = close_contacts(ip, half, nested ? contact_points(opened) : std::vector<IPoint>{});
+        ip = close_contacts(ip, contacts, half, nested ? contact_points(opened) : std::vector<IPoint>{});
       } catch (const GeometryError& closing) {
         throw unseparable(g, ip, closing);
       }

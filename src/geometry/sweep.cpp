@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory_resource>
 #include <set>
 #include <type_traits>
 
@@ -80,24 +81,29 @@ struct Below {
   }
 };
 
+// An event as two words, in sweep order: the point (x, then y; grid
+// coordinates fit 31 bits), then queries first, ends, starts, zero lengths,
+// by edge. Sorting these small records is what a sweep costs most.
 struct Event {
-  IPoint at;
-  int seg;   // or the query's index
-  int kind;  // 0 the edge ends here, 1 it starts here, 2 it has zero length, 3 a query point
-  // The sort order as two words: the point (x, then y; grid coordinates fit
-  // 31 bits), then queries first, ends, starts, zero lengths, by edge.
   std::uint64_t key = 0;
   std::uint64_t order = 0;
   Event(IPoint p, int s, int k)
-      : at(p), seg(s), kind(k),
-        key(static_cast<std::uint64_t>(p.x + (std::int64_t{1} << 31)) << 32 |
+      : key(static_cast<std::uint64_t>(p.x + (std::int64_t{1} << 31)) << 32 |
             static_cast<std::uint64_t>(p.y + (std::int64_t{1} << 31))),
         order(static_cast<std::uint64_t>((k + 1) % 4) << 32 | static_cast<std::uint32_t>(s)) {}
+  [[nodiscard]] IPoint at() const {
+    return {static_cast<std::int64_t>(key >> 32) - (std::int64_t{1} << 31),
+            static_cast<std::int64_t>(key & 0xffffffffULL) - (std::int64_t{1} << 31)};
+  }
+  [[nodiscard]] int seg() const { return static_cast<int>(static_cast<std::uint32_t>(order)); }
+  // 0 the edge ends here, 1 it starts here, 2 it has zero length, 3 a query point
+  [[nodiscard]] int kind() const { return static_cast<int>(((order >> 32) + 3) % 4); }
+  bool operator<(const Event& o) const { return key < o.key || (key == o.key && order < o.order); }
 };
 
 class Sweep {
  public:
-  explicit Sweep(const Rings& rings, const std::vector<IPoint>& queries = {}) : status_(Below{&segs_}) {
+  explicit Sweep(const Rings& rings, const std::vector<IPoint>& queries = {}) : status_(Below{&segs_}, &pool_) {
     std::size_t n = 0;
     for (const IRing* r : rings) n += r->size();
     segs_.reserve(n);
@@ -126,8 +132,7 @@ class Sweep {
         }
       }
     }
-    std::sort(events_.begin(), events_.end(),
-              [](const Event& x, const Event& y) { return x.key < y.key || (x.key == y.key && x.order < y.order); });
+    std::sort(events_.begin(), events_.end());
     where_.resize(segs_.size(), status_.end());
   }
 
@@ -149,22 +154,23 @@ class Sweep {
     };
     std::vector<int> through;
     for (std::size_t e = 0; e < events_.size();) {
-      const IPoint p = events_[e].at;
+      const IPoint p = events_[e].at();
+      const std::uint64_t here = events_[e].key;
       std::size_t end = e;
       int ends = 0;  // edge end points here: two per vertex of a ring
-      while (end < events_.size() && events_[end].at == p) ends += events_[end++].kind != 3 ? 1 : 0;
+      while (end < events_.size() && events_[end].key == here) ends += events_[end++].kind() != 3 ? 1 : 0;
       const bool vertex = ends > 0;
       // Two vertices at one point: when the edges of one end here and those
       // of the other start here, the edges are never neighbours in the
       // status, so the coincidence is caught here.
-      if (!every_pair && ends > 2 && !found(events_[end - 1].seg, events_[end - 2].seg)) return;
-      for (std::size_t i = e; i < end && events_[i].kind == 3; ++i) {
+      if (!every_pair && ends > 2 && !found(events_[end - 1].seg(), events_[end - 2].seg())) return;
+      for (std::size_t i = e; i < end && events_[i].kind() == 3; ++i) {
         const auto it = status_.lower_bound(p);
         int below = -2;
         if (!vertex && (it == status_.end() || orient(segs_[static_cast<std::size_t>(*it)].lo,
                                                       segs_[static_cast<std::size_t>(*it)].hi, p) != 0))
           below = it == status_.begin() ? -1 : *std::prev(it);
-        query(events_[i].seg, below);
+        query(events_[i].seg(), below);
       }
       if (every_pair) {
         through.clear();
@@ -174,15 +180,15 @@ class Sweep {
           through.push_back(*it);
         }
         for (std::size_t i = e; i < end; ++i)
-          if (events_[i].kind == 1 || events_[i].kind == 2) through.push_back(events_[i].seg);
+          if (events_[i].kind() == 1 || events_[i].kind() == 2) through.push_back(events_[i].seg());
         for (std::size_t i = 0; i < through.size(); ++i)
           for (std::size_t j = i + 1; j < through.size(); ++j)
             if (!test(through[i], through[j])) return;
       }
       for (std::size_t i = e; i < end; ++i) {
         const Event& ev = events_[i];
-        if (ev.kind != 0) continue;
-        const auto it = where_[static_cast<std::size_t>(ev.seg)];
+        if (ev.kind() != 0) continue;
+        const auto it = where_[static_cast<std::size_t>(ev.seg())];
         const auto next = std::next(it);
         const bool has_prev = it != status_.begin();
         const auto prev = has_prev ? std::prev(it) : status_.end();
@@ -191,14 +197,15 @@ class Sweep {
       }
       for (std::size_t i = e; i < end; ++i) {
         const Event& ev = events_[i];
-        if (ev.kind != 1) continue;
-        const auto it = status_.insert(ev.seg).first;
-        where_[static_cast<std::size_t>(ev.seg)] = it;
-        if (it != status_.begin() && !test(*std::prev(it), ev.seg)) return;
-        if (const auto next = std::next(it); next != status_.end() && !test(ev.seg, *next)) return;
+        if (ev.kind() != 1) continue;
+        const int seg = ev.seg();
+        const auto it = status_.insert(seg).first;
+        where_[static_cast<std::size_t>(seg)] = it;
+        if (it != status_.begin() && !test(*std::prev(it), seg)) return;
+        if (const auto next = std::next(it); next != status_.end() && !test(seg, *next)) return;
       }
       if constexpr (!std::is_same_v<std::decay_t<Close>, std::nullptr_t>) {
-        if (vertex && !close_neighbours(p, events_[end - 1].seg, close)) return;
+        if (vertex && !close_neighbours(p, events_[end - 1].seg(), close)) return;
       }
       if (!after(p)) return;
       e = end;
@@ -232,10 +239,13 @@ class Sweep {
   }
 
  private:
+  using Status = std::pmr::set<int, Below>;
   std::vector<Seg> segs_;
   std::vector<Event> events_;
-  std::set<int, Below> status_;
-  std::vector<std::set<int, Below>::const_iterator> where_;
+  // Every edge comes in and goes out of the status once: its nodes are pooled.
+  std::pmr::unsynchronized_pool_resource pool_;
+  Status status_;
+  std::vector<Status::const_iterator> where_;
 };
 
 EdgeRef ref(const Seg& s) { return {s.ring, s.index}; }
