@@ -14,8 +14,10 @@ import math
 import os
 import sys
 
-# The stages of the tool's default run, in pipeline order, as scale_bench
-# names them; "check" (only with --check) is reported beside them.
+# The stages of the paper preset's run, in pipeline order, as scale_bench
+# names them, then the natural preset's (the default) own cut stage, which
+# replaces candidates..fallback there; "check" (only with --check) is
+# reported beside them. "total" is the paper preset's run.
 STAGES = [
     ("normalize", "normalize"),
     ("medial", "medial axis"),
@@ -28,7 +30,9 @@ STAGES = [
     ("fallback", "fallbacks"),
     ("split", "split"),
     ("write", "write JSON"),
+    ("part_cuts", "part cuts (natural)"),
 ]
+NOT_IN_TOTAL = {"part_cuts"}
 BEGIN = "<!-- scale:begin (written by bench/scale.sh; edits here are overwritten) -->"
 END = "<!-- scale:end -->"
 MIN_MS = 1.0  # times below this are too noisy to fit
@@ -46,7 +50,7 @@ def load(path):
 
 
 def total_ms(row):
-    return sum(row["stages"][k]["cpu_ms"] for k, _ in STAGES if k in row["stages"])
+    return sum(row["stages"][k]["cpu_ms"] for k, _ in STAGES if k in row["stages"] and k not in NOT_IN_TOTAL)
 
 
 def slope(points):
@@ -119,7 +123,7 @@ def slopes_table(stages):
     keys = [k for k, _ in STAGES] + ["total"]
     lines = ["| stage | " + " | ".join(fams) + " |", "|---|" + "---|" * len(fams)]
     for k in keys:
-        label = dict(STAGES).get(k, "**total**")
+        label = dict(STAGES).get(k, "**total** (paper preset)")
         cells = []
         for f in fams:
             s = slope(series(stages, f, k))
