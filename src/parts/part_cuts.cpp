@@ -121,7 +121,7 @@ struct GridCut {
 
 class MadeCuts {
  public:
-  MadeCuts(const Shape& shape, const Concavities& conc) : shape_(shape), conc_(conc) {}
+  explicit MadeCuts(const Concavities& conc) : conc_(conc) {}
   void add(const Cut& c) {
     all_.push_back(c);
     grid_.emplace_back(conc_, c.from, c.to);
@@ -175,7 +175,6 @@ class MadeCuts {
   [[nodiscard]] const std::vector<Cut>& all() const { return all_; }
 
  private:
-  const Shape& shape_;
   const Concavities& conc_;
   std::vector<Cut> all_;
   std::vector<GridCut> grid_;
@@ -361,7 +360,7 @@ double part_cut_strength(const Shape& shape, const FeatureSet& features, VertexR
                          const std::vector<Cut>& made, const PartCutOptions& options) {
   check_options(options);
   const Concavities conc(shape, features, options);
-  MadeCuts m(shape, conc);
+  MadeCuts m(conc);
   for (const Cut& c : made) m.add(c);
   return strength(shape, conc, GridCut(conc, std::min(s, t), std::max(s, t)), m);
 }
@@ -395,7 +394,7 @@ std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const
   // The made cut that last crossed a candidate from each minimum: the likely
   // one to cross the next (any crossing cut gives the same answer).
   std::vector<std::size_t> last_crossing(conc.minima().size(), 0);
-  MadeCuts made(shape, conc);
+  MadeCuts made(conc);
   while (next < fresh.size() || !rescored.empty()) {
     Entry e;
     if (next < fresh.size() && (rescored.empty() || rescored.top() < fresh[next])) {
@@ -432,7 +431,7 @@ std::string check_part_cuts(const Shape& shape, const FeatureSet& features, cons
                             const PartCutOptions& options) {
   check_options(options);
   const Concavities conc(shape, features, options);
-  MadeCuts made(shape, conc);
+  MadeCuts made(conc);
   for (const Cut& c : cuts) {
     if (conc.at(c.from) == 0 && conc.at(c.to) == 0)
       return "part cut " + std::to_string(made.all().size()) + " joins two vertices that are no pocket minima";
