@@ -102,7 +102,9 @@ void add_jobs(CLI::App& cmd, int& jobs, int least, const std::string& help);
 // names the input (empty paths are outputs not asked for).
 void check_outputs(const std::vector<std::string>& paths, const std::string& input);
 // Writes the outputs with a path, all or none ("-" is stdout, written last).
-void write_all(const std::vector<OutputFile>& outputs);
+// Taken by value: a caller moves its texts in (a report of a large shape is
+// megabytes, and each copy of it costs fresh pages).
+void write_all(OutputFile a, OutputFile b = {}, OutputFile c = {});
 // Creates an output folder; InputError when the path is a file (or a
 // device), cannot be created or cannot be written into.
 void prepare_folder(const std::string& dir);

@@ -29,9 +29,9 @@ void add_bridges(CLI::App& app, Action& action) {
       const Engine engine = args->engine;
       std::vector<std::vector<AlphaBridge>> found;
       for (const Shape& piece : s.pieces) found.push_back(bridges(piece, args->alpha, engine));
-      const std::string json = bridges_json(s.pieces, found, args->alpha, engine);
-      const std::string svg = args->svg.empty() ? "" : bridges_svg(s.pieces, found, args->alpha);
-      write_all({{args->out, json}, {args->svg, svg}});
+      std::string json = bridges_json(s.pieces, found, args->alpha, engine);
+      std::string svg = args->svg.empty() ? "" : bridges_svg(s.pieces, found, args->alpha);
+      write_all({args->out, std::move(json)}, {args->svg, std::move(svg)});
       return 0;
     };
   });

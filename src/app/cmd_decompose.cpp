@@ -49,9 +49,9 @@ void add_decompose(CLI::App& app, Action& action) {
       ReportOptions ro;
       ro.timing = !args->no_timing;
       timing.total = ms_since_start();
-      const std::string json = decomposition_json(args->input.path, pieces, o, timing, s.left_out, ro);
-      const std::string svg = args->svg.empty() ? "" : decomposition_svg(pieces, o.decompose.tau);
-      write_all({{args->out, json}, {args->svg, svg}});
+      std::string json = decomposition_json(args->input.path, pieces, o, timing, s.left_out, ro);
+      std::string svg = args->svg.empty() ? "" : decomposition_svg(pieces, o.decompose.tau);
+      write_all({args->out, std::move(json)}, {args->svg, std::move(svg)});
       return 0;
     };
   });

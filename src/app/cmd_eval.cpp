@@ -91,8 +91,8 @@ void add_eval(CLI::App& app, Action& action) {
       }
       const EvalReport r = evaluate_dataset(args->dataset, eo);
       // Check the sort key before anything is written.
-      const std::string page = args->html.empty() ? "" : eval_html(r, args->sort);
-      write_all({{args->out, eval_json(r, !args->no_timing)}, {args->html, page}});
+      std::string page = args->html.empty() ? "" : eval_html(r, args->sort);
+      write_all({args->out, eval_json(r, !args->no_timing)}, {args->html, std::move(page)});
       for (const MethodReport& m : r.methods)
         for (const auto& [kind, v] : m.skipped)
           for (const std::string& s : v) std::cerr << "eval: [" << m.label << "] skipped " << kind << ": " << s << "\n";

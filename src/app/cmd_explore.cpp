@@ -42,7 +42,7 @@ void add_explore(CLI::App& app, Action& action) {
       o.decompose = resolved.decompose;
       o.preset = resolved.preset;
       if (o.title.empty()) o.title = std::filesystem::path(args->input.path).stem().string();
-      write_all({{args->out, explore_page(single_piece(s, args->input, "explore"), o)}});
+      write_all({args->out, explore_page(single_piece(s, args->input, "explore"), o)});
       return 0;
     };
   });

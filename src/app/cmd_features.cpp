@@ -28,14 +28,14 @@ void add_features(CLI::App& app, Action& action) {
       const FeatureOptions fo = feature_options(args->alpha);
       std::vector<FeatureSet> fs;
       for (const Shape& piece : s.pieces) fs.push_back(features(piece, fo));
-      const std::string json = features_json(args->input.path, s.pieces, fs, fo, args->tau, s.left_out);
-      const std::string svg = args->svg.empty() ? "" : features_svg(s.pieces, fs, args->tau);
+      std::string json = features_json(args->input.path, s.pieces, fs, fo, args->tau, s.left_out);
+      std::string svg = args->svg.empty() ? "" : features_svg(s.pieces, fs, args->tau);
       // The barcode of every piece's minima, one bar each.
       FeatureSet all = fs.front();
       for (std::size_t k = 1; k < fs.size(); ++k)
         all.minima.insert(all.minima.end(), fs[k].minima.begin(), fs[k].minima.end());
-      const std::string plot = args->plot.empty() ? "" : persistence_svg(all, args->tau);
-      write_all({{args->out, json}, {args->svg, svg}, {args->plot, plot}});
+      std::string plot = args->plot.empty() ? "" : persistence_svg(all, args->tau);
+      write_all({args->out, std::move(json)}, {args->svg, std::move(svg)}, {args->plot, std::move(plot)});
       return 0;
     };
   });

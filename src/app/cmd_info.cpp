@@ -10,7 +10,7 @@ void add_info(CLI::App& app, Action& action) {
   cmd->callback([&action, args] {
     action = [args] {
       const LoadedShape s = load_shape(*args);
-      write_all({{"-", info_json(args->path, s.pieces, s.input_vertices, s.polygons, s.left_out)}});
+      write_all({"-", info_json(args->path, s.pieces, s.input_vertices, s.polygons, s.left_out)});
       return 0;
     };
   });

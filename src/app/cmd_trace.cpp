@@ -74,7 +74,7 @@ void add_trace(CLI::App& app, Action& action) {
       else if (format == "poly") text = to_poly(polygons);
       else if (format == "geojson") text = to_geojson(polygons);
       else text = to_wkt(polygons);
-      write_all({{args->out, text}});
+      write_all({args->out, std::move(text)});
       return 0;
     };
   });

@@ -261,10 +261,10 @@ void check_outputs(const std::vector<std::string>& paths, const std::string& inp
   check_output_paths(paths, {input});
 }
 
-void write_all(const std::vector<OutputFile>& outputs) {
+void write_all(OutputFile a, OutputFile b, OutputFile c) {
   std::vector<OutputFile> wanted;
-  for (const OutputFile& o : outputs)
-    if (!o.path.empty()) wanted.push_back(o);
+  for (OutputFile* o : {&a, &b, &c})
+    if (!o->path.empty()) wanted.push_back(std::move(*o));
   write_outputs(wanted);
 }
 
