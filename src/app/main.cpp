@@ -58,8 +58,9 @@ int main(int argc, char** argv) {
       {"batch", cli::add_batch},       {"explore", cli::add_explore},   {"eval", cli::add_eval}};
   // Registering every subcommand's options costs more than decomposing a
   // small shape; when the first argument names a subcommand, only that one is
-  // registered. Anything else (--help, --version, a typo) sees them all.
-  bool registered = false;
+  // registered, and --version alone needs none. Anything else (--help, a
+  // typo) sees them all.
+  bool registered = argc == 2 && std::strcmp(argv[1], "--version") == 0;
   for (const auto& [name, add] : kSubcommands) {
     if (argc > 1 && std::strcmp(argv[1], name) == 0) {
       add(app, action);
