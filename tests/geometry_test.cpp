@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/geometry.hpp"
@@ -84,6 +85,27 @@ TEST(Geometry, GridIsExactForDyadicInputAndBoundedForAny) {
     EXPECT_LE(std::abs(g.x), std::int64_t{1} << kGridBits);
     EXPECT_LE(std::abs(g.y), std::int64_t{1} << kGridBits);
     EXPECT_EQ(from_grid(s.grid, g), q);
+  }
+}
+
+// to_grid rounds as std::llround does (halves away from zero), on halves,
+// their neighbours one ulp away, and random values of every magnitude.
+TEST(Geometry, GridSnapRoundsAsLlround) {
+  Grid g;
+  g.scale = 1;
+  std::vector<double> values;
+  for (double h = -6.5; h <= 6.5; h += 0.5)
+    values.insert(values.end(), {h, std::nextafter(h, -100.0), std::nextafter(h, 100.0)});
+  for (double big : {0x1p51, 0x1p52, 0x1p53, 0x1p62})
+    values.insert(values.end(), {big, -big, big + 0.5 * (big < 0x1p52), std::nextafter(big, 0.0)});
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::uniform_int_distribution<int> exponent(-4, 60);
+  for (int i = 0; i < 20000; ++i) values.push_back(std::ldexp(unit(rng), exponent(rng)));
+  for (const double v : values) {
+    const IPoint p = to_grid(g, {v, -v});
+    EXPECT_EQ(p.x, std::llround(v)) << v;
+    EXPECT_EQ(p.y, std::llround(-v)) << v;
   }
 }
 

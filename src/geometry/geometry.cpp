@@ -46,8 +46,22 @@ Grid grid_for_bounds(double min_x, double min_y, double max_x, double max_y) {
   return g;
 }
 
+namespace {
+// std::llround (halves away from zero) without the library call, which cost
+// as much as the rest of the snap: below 2^52 the truncation and the fraction
+// v - trunc(v) are both exact, so the comparison with 1/2 decides as llround does.
+long long round_to_integer(double v) {
+  if (!(std::abs(v) < 0x1p52)) return std::llround(v);
+  auto t = static_cast<long long>(v);
+  const double fraction = v - static_cast<double>(t);
+  if (fraction >= 0.5) ++t;
+  else if (fraction <= -0.5) --t;
+  return t;
+}
+}  // namespace
+
 IPoint to_grid(const Grid& g, Point p) {
-  return {std::llround((p.x - g.origin_x) * g.scale), std::llround((p.y - g.origin_y) * g.scale)};
+  return {round_to_integer((p.x - g.origin_x) * g.scale), round_to_integer((p.y - g.origin_y) * g.scale)};
 }
 
 Point from_grid(const Grid& g, IPoint p) {

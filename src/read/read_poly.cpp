@@ -34,6 +34,12 @@ std::vector<std::string_view> split_words(std::string_view s) {
   return words;
 }
 
+bool has_word(std::string_view s) {
+  for (const char c : s)
+    if (!is_space(c)) return true;
+  return false;
+}
+
 bool parse_integer(std::string_view word, long long& value) {
   const char* first = word.data();
   const char* last = word.data() + word.size();
@@ -69,7 +75,7 @@ class LineSource {
       pos_ = end + 1;
       ++line_;
       if (std::size_t hash = raw.find('#'); hash != std::string_view::npos) raw = raw.substr(0, hash);
-      if (!split_words(raw).empty()) {
+      if (has_word(raw)) {
         line = raw;
         return true;
       }
@@ -147,9 +153,11 @@ class PolyParser {
 
   Point read_vertex(const std::string& chain, int i, long long n) {
     std::string_view line;
-    const std::string short_count =
-        chain + ": expected " + std::to_string(n) + " vertex lines, found " + std::to_string(i);
-    if (!lines_.next(line)) fail(short_count);
+    // Built only on failure: this runs once per vertex.
+    const auto short_count = [&] {
+      return chain + ": expected " + std::to_string(n) + " vertex lines, found " + std::to_string(i);
+    };
+    if (!lines_.next(line)) fail(short_count());
     // Numbers are scanned like istream >> double, so "-6.64248.788605" is two
     // numbers, -6.64248 and .788605 (acd2d's bird.poly has such lines).
     double xy[2] = {0, 0};
@@ -162,7 +170,7 @@ class PolyParser {
       const std::size_t start = pos;
       NumberStatus status = parse_number(line, pos, v);
       if (status == NumberStatus::NotANumber) {
-        if (looks_like_other_line(line)) fail(short_count);
+        if (looks_like_other_line(line)) fail(short_count());
         std::size_t end = start;
         while (end < line.size() && !is_space(line[end])) ++end;
         fail(chain + ": coordinate " + quote_token(line.substr(start, end - start)) + " is not a number", i);
@@ -173,7 +181,7 @@ class PolyParser {
       ++found;
     }
     if (found != 2) {
-      if (looks_like_other_line(line)) fail(short_count);
+      if (looks_like_other_line(line)) fail(short_count());
       fail(chain + ": a vertex line holds 2 numbers (x y), found " + std::to_string(found), i);
     }
     return {xy[0], xy[1]};
