@@ -17,8 +17,16 @@ namespace alphadecomp::io_detail {
 
 std::string slurp(std::istream& in, const std::string& name, std::uint64_t limit, std::size_t expected) {
   std::string text;
-  text.reserve(expected);
-  std::array<char, 1 << 16> chunk{};
+  // A file of known size is read straight into the text. The chunk serves
+  // pipes, devices and a file that grew since its size was taken; it is not
+  // zeroed, so that only the part a read fills is touched (zeroing it cost
+  // 16 fresh stack pages a run).
+  if (expected > 0) {
+    text.resize(expected);
+    in.read(text.data(), static_cast<std::streamsize>(expected));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+  }
+  std::array<char, 1 << 16> chunk;
   while (in) {
     in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
     text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
