@@ -39,8 +39,8 @@ class JsonOut {
     l.last_key = name;
     separate(l);
     out_ += '"';
-    out_ += name;
-    out_ += indent_ >= 0 ? "\": " : "\":";
+    out_.append(name);
+    out_.append("\": ", indent_ >= 0 ? 3 : 2);
     l.has_key = true;
     return *this;
   }
@@ -105,25 +105,33 @@ class JsonOut {
       return;
     }
     if (v == std::trunc(v) && std::abs(v) < 1e15) {
-      if (std::signbit(v)) out_ += '-';
       char buf[24];
-      out_.append(buf, std::to_chars(buf, buf + sizeof buf, static_cast<std::int64_t>(std::abs(v))).ptr);
-      out_ += ".0";
+      char* p = buf;
+      if (std::signbit(v)) *p++ = '-';
+      p = std::to_chars(p, buf + sizeof buf - 2, static_cast<std::int64_t>(std::abs(v))).ptr;
+      *p++ = '.';
+      *p++ = '0';
+      out_.append(buf, p);
       return;
     }
     char buf[64];
     out_.append(buf, nlohmann::detail::to_chars(buf, buf + sizeof buf, v));
   }
 
-  void newline(std::size_t depth) {
-    out_ += '\n';
-    out_.append(depth * static_cast<std::size_t>(indent_), ' ');
+  // A comma, a line break and the indentation of `depth`, one append taken
+  // from line_ (",\n" and the deepest indentation so far): the writer's
+  // hottest path, thousands of times per report.
+  void line_break(bool comma, std::size_t depth) {
+    const std::size_t spaces = depth * static_cast<std::size_t>(indent_);
+    if (line_.size() < 2 + spaces) line_.resize(2 + spaces, ' ');
+    out_.append(line_.data() + (comma ? 0 : 1), (comma ? 2 : 1) + spaces);
   }
+  void newline(std::size_t depth) { line_break(false, depth); }
 
   // Before an array element or an object member's name.
   void separate(Level& l) {
-    if (l.count > 0) out_ += ',';
-    if (indent_ >= 0) newline(levels_.size());
+    if (indent_ >= 0) line_break(l.count > 0, levels_.size());
+    else if (l.count > 0) out_ += ',';
     ++l.count;
   }
 
@@ -159,6 +167,7 @@ class JsonOut {
 
   int indent_;
   std::string out_;
+  std::string line_ = ",\n";
   std::vector<Level> levels_;
 };
 
