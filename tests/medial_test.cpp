@@ -398,6 +398,65 @@ TEST(Medial, MatchesConvolutionEngineOnHandMadeShapes) {
     for (double a : default_alphas()) EXPECT_EQ(same_bridges(s, a), "");
 }
 
+// A shape on the grid as given (scale 1): the coordinates Boost sees are
+// exactly these, moved by the frame.
+Shape on_unit_grid(Ring outer) {
+  Shape s;
+  s.polygon.outer = std::move(outer);
+  s.grid = Grid{0, 0, 1};
+  s.diameter = 1;
+  for (const Point& p : s.polygon.outer)
+    for (const Point& q : s.polygon.outer) s.diameter = std::max(s.diameter, distance(p, q));
+  return s;
+}
+
+// Five vertices of the 1,000,000-vertex random star (bench/scale_shapes.hpp),
+// closed at its centre: near-vertical spikes at 2^28 in Boost's frame. A
+// circle tangent to the edge before the reflex vertex (-13628, 52580362) has
+// its rightmost point 2e-6 (33 ulps there) beyond that vertex, which lies
+// inside it; taken before the vertex's site event, it made an exterior
+// Voronoi vertex of the vertex's (interior) cell, and medial_axis() refused
+// the polygon.
+TEST(MedialCircleEvents, SiteJustInsideALaterCircleIsTakenFirst) {
+  const Shape s = on_unit_grid({{-10820, 42812270},
+                                {-14096, 56111558},
+                                {-13628, 52580362},
+                                {-13256, 49646794},
+                                {-15700, 58338274},
+                                {0, 0}});
+  EXPECT_NO_THROW(medial_axis(s));
+}
+
+// Seeded skylines of thin near-vertical spikes, 300-500 units apart and tens
+// of millions high, as the random star has at its top and bottom: every one
+// was refused before site events were ordered exactly against circle events
+// within Boost's 64-ulp window. Through normalize() (the grid scaled to 2^27)
+// and on the unit grid; the two engines agree on the normalised ones.
+Ring spike_skyline(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> step(300, 500), height(39000000, 65000000);
+  std::vector<Point> top;
+  double x = 0;
+  for (int i = 0; i < n; ++i) {
+    x += step(rng);
+    top.push_back({x, static_cast<double>(height(rng))});
+  }
+  Ring r{{top.front().x, 0}, {top.back().x, 0}};
+  r.insert(r.end(), top.rbegin(), top.rend());
+  return r;
+}
+
+TEST(MedialCircleEvents, NearVerticalSpikesAtLargeCoordinates) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const Ring r = spike_skyline(30 + static_cast<int>(seed) * 10, seed);
+    EXPECT_NO_THROW(medial_axis(on_unit_grid(r))) << "seed " << seed;
+    const Shape s = shape_of(r);
+    EXPECT_NO_THROW(medial_axis(s)) << "seed " << seed;
+    if (seed > 3) continue;
+    for (double a : default_alphas()) EXPECT_EQ(same_bridges(s, a), "") << "seed " << seed;
+  }
+}
+
 std::vector<std::filesystem::path> first_mpeg7(const std::filesystem::path& dir, std::size_t count) {
   auto files = testing::files_in(dir, ".gif");
   if (files.size() > count) files.resize(count);

@@ -29,6 +29,8 @@
 #include <boost/polygon/voronoi.hpp>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
@@ -124,8 +126,33 @@ struct LocalFramePredicates : bd::voronoi_predicates<CTT> {
       const Approx ox = exact(static_cast<double>(o.x())), oy = exact(static_cast<double>(o.y()));
       const Approx gx = ox + x, gy = oy + y, gl = ox + lower_x;
       if (!(accurate(gx) && accurate(gy) && accurate(gl))) return false;
-      c = circle_type(gx.v, gy.v, gl.v);
+      c = circle_type(gx.v, gy.v, after_sites_below(o, lower_x, gl.v));
       return true;
+    }
+
+    // Boost takes a site event before a circle event only when the site's x
+    // is more than 64 ulps below the circle's lower_x (event_comparison_
+    // predicate); within 64 ulps the circle goes first, right for a tie. Site
+    // x are integers, and a circle whose exact lower_x lies just above an
+    // integer k, within those 64 ulps, was taken before the sites at x = k,
+    // though one of them may lie inside it and end it. Near-vertical edges
+    // make this common: a circle tangent to such an edge at its end p has
+    // its rightmost point r s^2 / 2 beyond p (radius r, slope s), 2e-6 at
+    // r = 226, s = 1.3e-4, or 17 ulps at 6e8. The local lower_x tells the
+    // side of k with an absolute error near kU times the radius, so when it
+    // is certainly above k the stored value is moved just past the window
+    // (at most 65 ulps, about Boost's own tolerance for lazy values), and
+    // the sites at k come first. A tie, or a gap below the local error
+    // bound, keeps Boost's order.
+    template <typename P>
+    static double after_sites_below(const P& o, Approx lower_x, double global) {
+      const double n = std::round(lower_x.v);
+      const double above = lower_x.v - n;  // exact: x - round(x) is a double
+      if (!(above > lower_x.e * (1 + 0x1p-30))) return global;
+      const double k = static_cast<double>(o.x()) + n;  // an integer, exact
+      if (!(k > 0)) return global;  // the frame keeps every coordinate positive
+      const double past = std::bit_cast<double>(std::bit_cast<std::uint64_t>(k) + (base::ULPS + 1));
+      return std::max(global, past);
     }
     // 64 half-ulps (stricter than Boost's 64 ulps). The bound is itself
     // computed in double, each operation rounding it by at most kU
