@@ -94,14 +94,27 @@ struct LocalFramePredicates : bd::voronoi_predicates<CTT> {
     using circle_type = Circle;
     using fallback_type = typename base::template lazy_circle_formation_functor<Site, Circle>;
 
+    // A circle the local frame cannot vouch for comes from Boost's functor;
+    // its lower_x is still ordered against the sites (after_sites_below())
+    // when the local value, though not accurate enough to keep, tells the
+    // side of the nearest integer.
     void ppp(const site_type& s1, const site_type& s2, const site_type& s3, circle_type& c) {
-      if (!local_ppp(s1, s2, s3, c)) fallback_.ppp(s1, s2, s3, c);
+      rejected_.set = false;
+      if (local_ppp(s1, s2, s3, c)) return;
+      fallback_.ppp(s1, s2, s3, c);
+      order_rejected(c);
     }
     void pps(const site_type& s1, const site_type& s2, const site_type& s3, int segment_index, circle_type& c) {
-      if (!local_pps(s1, s2, s3, segment_index, c)) fallback_.pps(s1, s2, s3, segment_index, c);
+      rejected_.set = false;
+      if (local_pps(s1, s2, s3, segment_index, c)) return;
+      fallback_.pps(s1, s2, s3, segment_index, c);
+      order_rejected(c);
     }
     void pss(const site_type& s1, const site_type& s2, const site_type& s3, int point_index, circle_type& c) {
-      if (!local_pss(s1, s2, s3, point_index, c)) fallback_.pss(s1, s2, s3, point_index, c);
+      rejected_.set = false;
+      if (local_pss(s1, s2, s3, point_index, c)) return;
+      fallback_.pss(s1, s2, s3, point_index, c);
+      order_rejected(c);
     }
     void sss(const site_type& s1, const site_type& s2, const site_type& s3, circle_type& c) {
       fallback_.sss(s1, s2, s3, c);
@@ -122,11 +135,14 @@ struct LocalFramePredicates : bd::voronoi_predicates<CTT> {
     // Adds the integer origin back and accepts the circle only if x, y and
     // lower_x are each within Boost's lazy tolerance of the exact value.
     template <typename P>
-    static bool to_global(const P& o, Approx x, Approx y, Approx lower_x, circle_type& c) {
+    bool to_global(const P& o, Approx x, Approx y, Approx lower_x, circle_type& c) const {
       const Approx ox = exact(static_cast<double>(o.x())), oy = exact(static_cast<double>(o.y()));
       const Approx gx = ox + x, gy = oy + y, gl = ox + lower_x;
-      if (!(accurate(gx) && accurate(gy) && accurate(gl))) return false;
-      c = circle_type(gx.v, gy.v, after_sites_below(o, lower_x, gl.v));
+      if (!(accurate(gx) && accurate(gy) && accurate(gl))) {
+        rejected_ = {true, ox.v, lower_x};
+        return false;
+      }
+      c = circle_type(gx.v, gy.v, after_sites_below(ox.v, lower_x, gl.v));
       return true;
     }
 
@@ -144,12 +160,13 @@ struct LocalFramePredicates : bd::voronoi_predicates<CTT> {
     // (at most 65 ulps, about Boost's own tolerance for lazy values), and
     // the sites at k come first. A tie, or a gap below the local error
     // bound, keeps Boost's order.
-    template <typename P>
-    static double after_sites_below(const P& o, Approx lower_x, double global) {
+    // ox: the local frame's integer origin; lower_x: local, with its bound.
+    static double after_sites_below(double ox, Approx lower_x, double global) {
+      if (!std::isfinite(lower_x.v) || !std::isfinite(lower_x.e)) return global;
       const double n = std::round(lower_x.v);
       const double above = lower_x.v - n;  // exact: x - round(x) is a double
       if (!(above > lower_x.e * (1 + 0x1p-30))) return global;
-      const double k = static_cast<double>(o.x()) + n;  // an integer, exact
+      const double k = ox + n;  // an integer, exact
       if (!(k > 0)) return global;  // the frame keeps every coordinate positive
       const double past = std::bit_cast<double>(std::bit_cast<std::uint64_t>(k) + (base::ULPS + 1));
       return std::max(global, past);
@@ -319,7 +336,18 @@ struct LocalFramePredicates : bd::voronoi_predicates<CTT> {
       return true;
     }
 
+    void order_rejected(circle_type& c) const {
+      if (rejected_.set) c.lower_x(after_sites_below(rejected_.ox, rejected_.lower_x, c.lower_x()));
+    }
+
    private:
+    // The local lower_x of the last circle to_global() turned down.
+    struct Rejected {
+      bool set = false;
+      double ox = 0;
+      Approx lower_x;
+    };
+    mutable Rejected rejected_;
     fallback_type fallback_;
   };
 
