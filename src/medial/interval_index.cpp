@@ -13,45 +13,55 @@ void IntervalIndex::build(const std::vector<Interval>& intervals) {
   nodes_.reserve(intervals.size());
   by_lo_.reserve(intervals.size());
   by_hi_.reserve(intervals.size());
-  std::vector<int> ids(intervals.size());
-  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(i);
-  root_ = build_node(ids);
+  ids_.resize(intervals.size());
+  spare_.resize(intervals.size());
+  for (std::size_t i = 0; i < ids_.size(); ++i) ids_[i] = static_cast<int>(i);
+  root_ = build_node(0, ids_.size());
+  ids_ = {};
+  spare_ = {};
+  ends_ = {};
 }
 
-int IntervalIndex::build_node(std::vector<int>& ids) {
-  if (ids.empty()) return -1;
+int IntervalIndex::build_node(std::size_t begin, std::size_t end) {
+  if (begin == end) return -1;
   // The median endpoint splits the set; the interval owning it contains the
   // centre, so every node stores at least one interval and recursion ends.
-  std::vector<double> ends;
-  ends.reserve(2 * ids.size());
-  for (int id : ids) {
-    ends.push_back(intervals_[id].lo);
-    if (std::isfinite(intervals_[id].hi)) ends.push_back(intervals_[id].hi);
+  ends_.clear();
+  for (std::size_t k = begin; k < end; ++k) {
+    const Interval& v = intervals_[ids_[k]];
+    ends_.push_back(v.lo);
+    if (std::isfinite(v.hi)) ends_.push_back(v.hi);
   }
-  auto mid = ends.begin() + static_cast<std::ptrdiff_t>(ends.size() / 2);
-  std::nth_element(ends.begin(), mid, ends.end());
+  auto mid = ends_.begin() + static_cast<std::ptrdiff_t>(ends_.size() / 2);
+  std::nth_element(ends_.begin(), mid, ends_.end());
   const double center = *mid;
 
-  std::vector<int> left, right, here;
-  for (int id : ids) {
-    if (intervals_[id].hi < center) left.push_back(id);
-    else if (intervals_[id].lo > center) right.push_back(id);
-    else here.push_back(id);
+  // Left of the centre, then right, then containing it, each in input order.
+  std::size_t left_end = begin, right_end = 0, here = 0;
+  for (std::size_t k = begin; k < end; ++k)
+    if (intervals_[ids_[k]].hi < center) ids_[left_end++] = ids_[k];
+    else spare_[begin + here++] = ids_[k];
+  right_end = left_end;
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < here; ++k) {
+    const int id = spare_[begin + k];
+    if (intervals_[id].lo > center) ids_[right_end++] = id;
+    else spare_[begin + kept++] = id;
   }
-  ids.clear();
-  ids.shrink_to_fit();
+  const auto own_begin = spare_.begin() + static_cast<std::ptrdiff_t>(begin);
+  const auto own_end = own_begin + static_cast<std::ptrdiff_t>(kept);
 
   const int node = static_cast<int>(nodes_.size());
   nodes_.push_back({});
   nodes_[node].center = center;
   nodes_[node].begin = static_cast<int>(by_lo_.size());
-  std::sort(here.begin(), here.end(), [&](int a, int b) { return intervals_[a].lo < intervals_[b].lo; });
-  by_lo_.insert(by_lo_.end(), here.begin(), here.end());
-  std::sort(here.begin(), here.end(), [&](int a, int b) { return intervals_[a].hi > intervals_[b].hi; });
-  by_hi_.insert(by_hi_.end(), here.begin(), here.end());
+  std::sort(own_begin, own_end, [&](int a, int b) { return intervals_[a].lo < intervals_[b].lo; });
+  by_lo_.insert(by_lo_.end(), own_begin, own_end);
+  std::sort(own_begin, own_end, [&](int a, int b) { return intervals_[a].hi > intervals_[b].hi; });
+  by_hi_.insert(by_hi_.end(), own_begin, own_end);
   nodes_[node].end = static_cast<int>(by_lo_.size());
-  const int l = build_node(left);
-  const int r = build_node(right);
+  const int l = build_node(begin, left_end);
+  const int r = build_node(left_end, right_end);
   nodes_[node].left = l;
   nodes_[node].right = r;
   return node;

@@ -123,9 +123,12 @@ double stretch_reach(const std::vector<IPoint>& g, int s, int t) {
     return std::min(dist(g[m % n], g[s]), dist(g[m % n], g[t]));
   };
   double worst = 0;
+  double here = d(s);
   for (int k = s; k != (t < s ? t + n : t); ++k) {
     const double len = dist(g[k % n], g[(k + 1) % n]);
-    worst = std::max(worst, (d(k) + d(k + 1) + len) / 2);
+    const double next = d(k + 1);
+    worst = std::max(worst, (here + next + len) / 2);
+    here = next;
   }
   return worst;
 }
@@ -228,12 +231,18 @@ class Raster {
     std::sort(hits.begin(), hits.end());
     // Each row: a cell centre is inside iff an odd number of crossings lie to
     // its right. Crossings never fall in a cell that is not unknown.
+    // Each row has an even number of crossings (half-open in y), so a centre
+    // left of the first or right of the last is outside: only the cells
+    // from just before the first to just after the last are visited.
     std::size_t k = 0;
-    for (std::int64_t j = 0; j < ny_; ++j) {
+    while (k < hits.size()) {
+      const std::int64_t j = hits[k].first;
       std::size_t end = k;
       while (end < hits.size() && hits[end].first == j) ++end;
       std::size_t left = k;  // crossings left of the current centre
-      for (std::int64_t i = 0; i < nx_; ++i) {
+      const std::int64_t i0 = std::max<std::int64_t>(0, col(hits[k].second) - 1);
+      const std::int64_t i1 = std::min(nx_, col(hits[end - 1].second) + 2);
+      for (std::int64_t i = i0; i < i1; ++i) {
         const double xc = ox_ + (static_cast<double>(i) + 0.5) * h_;
         while (left < end && hits[left].second <= xc) ++left;
         std::uint8_t& c = cell_[static_cast<std::size_t>(j * nx_ + i)];
