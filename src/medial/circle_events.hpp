@@ -162,6 +162,13 @@ struct LocalFramePredicates : bd::voronoi_predicates<CTT> {
     // bound, keeps Boost's order.
     // ox: the local frame's integer origin; lower_x: local, with its bound.
     static double after_sites_below(double ox, Approx lower_x, double global) {
+      // Far from every integer (nearly always): nothing to move. Global
+      // values below 2^31 put 65 ulps under 2^-14, and the error of a kept
+      // or Boost's value under that.
+      if (global > 0 && global < 0x1p31) {
+        const double frac = global - static_cast<double>(static_cast<std::int64_t>(global));
+        if (frac >= 0x1p-10 && frac <= 1 - 0x1p-10) return global;
+      }
       if (!std::isfinite(lower_x.v) || !std::isfinite(lower_x.e)) return global;
       const double n = std::round(lower_x.v);
       const double above = lower_x.v - n;  // exact: x - round(x) is a double
