@@ -232,7 +232,8 @@ int main(int argc, char** argv) {
 
     // The default preset's cut rule (natural) on the same features.
     std::vector<Cut> parts;
-    stages.run("part_cuts", [&] { parts = part_cuts(shape, features, preset_options(Preset::Natural).decompose.parts); });
+    PartCutStats part_stats;
+    stages.run("part_cuts", [&] { parts = part_cuts(shape, features, preset_options(Preset::Natural).decompose.parts, &part_stats); });
 
     std::string problem;
     stages.run("check", [&] { problem = check(shape, features, d, options); });
@@ -264,6 +265,7 @@ int main(int argc, char** argv) {
     j["backups"] = d.stats.backups;
     j["components"] = d.components.size();
     j["part_cuts"] = parts.size();
+    j["part_cut_candidates"] = part_stats.candidates;
     j["stages"] = stages.json();
     j["peak_rss_kb"] = peak_rss_kb();
     std::printf("%s\n", j.dump().c_str());

@@ -28,7 +28,7 @@ namespace {
 std::vector<Shape> shapes() {
   std::vector<Shape> out;
   for (unsigned seed = 1; seed <= 3; ++seed) {
-    for (const char* family : {"star", "spiral", "comb", "blob", "blob-holes"})
+    for (const char* family : {"star", "spiral", "comb", "comb-holes", "blob", "blob-holes"})
       out.push_back(normalize(bench::scale_shape(family, 600 * static_cast<int>(seed), seed)));
     Polygon p = testing::random_star(seed, 60, 40, 100);
     p.holes.push_back({{-10, -10}, {-10, 10}, {10, 10}, {10, -10}});
@@ -61,6 +61,14 @@ TEST(VisibleVertices, AreTheVerticesThatEndAProperDiagonal) {
       const VertexRef v = all[std::uniform_int_distribution<std::size_t>(0, all.size() - 1)(rng)];
       const std::vector<VertexRef> expected = seen_from(proper, all, v);
       ASSERT_EQ(detail::visible_vertices(s, proper, v), expected) << s.polygon.vertex_count() << " vertices, v " << v.boundary << "," << v.index;
+      // Given a budget, the search either gives up or finds the same.
+      for (const std::size_t budget : {std::size_t{40}, all.size()}) {
+        std::size_t work = 0;
+        const auto bounded = detail::visible_vertices(s, proper, v, [](VertexRef) { return true; }, work, budget);
+        if (bounded) {
+          EXPECT_EQ(*bounded, expected) << "budget " << budget;
+        }
+      }
     }
   }
 }

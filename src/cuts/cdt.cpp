@@ -5,6 +5,9 @@
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_face_base_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
@@ -242,27 +245,43 @@ std::vector<VertexPair> cdt_diagonals(const Shape& shape, const SimplifiedPolygo
 std::optional<detail::Triangulation> detail::triangulate(const Shape& shape) {
   const Polygon& p = shape.polygon;
   Triangulation out;
-  CDT cdt;
-  CDT::Vertex_handle previous;
-  std::vector<CDT::Vertex_handle> handles;
   for (std::size_t k = 0; k < p.boundary_count(); ++k) {
     out.offset.push_back(static_cast<int>(out.point.size()));
-    const std::size_t first = handles.size();
     for (std::size_t i = 0; i < p.boundary(k).size(); ++i) {
-      const IPoint g = grid_vertex(shape, {static_cast<int>(k), static_cast<int>(i)});
-      const CDT::Face_handle hint = cdt.dimension() == 2 ? previous->face() : CDT::Face_handle();
-      CDT::Vertex_handle h = cdt.insert(K::Point_2(static_cast<double>(g.x), static_cast<double>(g.y)), hint);
-      previous = h;
-      if (h->info().id != -1) return std::nullopt;  // two vertices on one grid point
-      h->info().id = static_cast<int>(out.point.size());
-      out.point.push_back(g);
-      out.vertex.push_back({static_cast<int>(k), static_cast<int>(i)});
-      handles.push_back(h);
+      const VertexRef v{static_cast<int>(k), static_cast<int>(i)};
+      out.point.push_back(grid_vertex(shape, v));
+      out.vertex.push_back(v);
     }
-    for (std::size_t i = first; i < handles.size(); ++i)
-      cdt.insert_constraint(handles[i], handles[i + 1 < handles.size() ? i + 1 : first]);
   }
   out.offset.push_back(static_cast<int>(out.point.size()));
+  // The points go in along a Hilbert curve, each located from the one before,
+  // and the edges of P after them all. In the order of the rings, a point on a
+  // hole or at the foot of a long spike lands among the long thin triangles
+  // of the points before it (the fan of a comb's bar), and each insertion
+  // flips a number of them that grows with n.
+  std::vector<std::pair<K::Point_2, int>> order;
+  order.reserve(out.point.size());
+  for (std::size_t i = 0; i < out.point.size(); ++i)
+    order.emplace_back(K::Point_2(static_cast<double>(out.point[i].x), static_cast<double>(out.point[i].y)), static_cast<int>(i));
+  CGAL::spatial_sort(order.begin(), order.end(),
+                     CGAL::Spatial_sort_traits_adapter_2<K, CGAL::First_of_pair_property_map<std::pair<K::Point_2, int>>>());
+  CDT cdt;
+  std::vector<CDT::Vertex_handle> handles(out.point.size());
+  CDT::Vertex_handle previous;
+  for (const auto& [point, id] : order) {
+    // Grid integers are exact in double and keep CGAL's predicates exact.
+    const CDT::Face_handle hint = cdt.dimension() == 2 ? previous->face() : CDT::Face_handle();
+    CDT::Vertex_handle h = cdt.insert(point, hint);
+    previous = h;
+    if (h->info().id != -1) return std::nullopt;  // two vertices on one grid point
+    h->info().id = id;
+    handles[static_cast<std::size_t>(id)] = h;
+  }
+  for (std::size_t k = 0; k < p.boundary_count(); ++k) {
+    const auto first = static_cast<std::size_t>(out.offset[k]);
+    const auto end = static_cast<std::size_t>(out.offset[k + 1]);
+    for (std::size_t i = first; i < end; ++i) cdt.insert_constraint(handles[i], handles[i + 1 < end ? i + 1 : first]);
+  }
   // A vertex CGAL added (where constraints cross or one runs through a
   // vertex) means P is not simple on the grid: no triangulation of P then.
   if (cdt.dimension() < 2 || cdt.number_of_vertices() != out.point.size()) return std::nullopt;

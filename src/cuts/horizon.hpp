@@ -34,8 +34,12 @@ struct Before {
 // meets a cut (an obstacle) away from its ends.
 class Horizon {
  public:
-  explicit Horizon(const Corner& c)
-      : apex_(c.apex), ref_{c.out, 0}, in_(dir(c.in)), pool_(std::make_unique<std::pmr::unsynchronized_pool_resource>()),
+  // With open_sides, a box need not be hidden along the two sides of v's
+  // interior angle (the directions of its edges): no u there is seen, since
+  // the segment vu runs along an edge at v. Otherwise every direction of the
+  // closed angle counts.
+  explicit Horizon(const Corner& c, bool open_sides = false)
+      : apex_(c.apex), ref_{c.out, 0}, in_(dir(c.in)), open_sides_(open_sides), pool_(std::make_unique<std::pmr::unsynchronized_pool_resource>()),
         spans_(before_, pool_.get()) {}
 
   // The segment ab hides what lies beyond it within the directions it spans.
@@ -63,6 +67,9 @@ class Horizon {
   // Every vertex in the box is hidden: each direction of the box inside v's
   // interior angle is spanned by an occluder that lies wholly between v and
   // the box (the box is strictly beyond the occluder's line).
+  // The spans looked at so far, by add() and hides(): what the horizon has cost.
+  [[nodiscard]] std::size_t steps() const { return steps_; }
+
   [[nodiscard]] bool hides(const EdgeIndex::Box& b) const {
     if (b.x0 <= apex_.x && apex_.x <= b.x1 && b.y0 <= apex_.y && apex_.y <= b.y1) return false;
     const IPoint corners[4] = {{b.x0, b.y0}, {b.x1, b.y0}, {b.x0, b.y1}, {b.x1, b.y1}};
@@ -76,7 +83,7 @@ class Horizon {
     bool hidden = true;
     int budget = kBudget;
     for_clipped(dir(s), dir(t), [&](const Dir& lo, const Dir& hi) {
-      if (hidden) hidden = covered(lo, hi, corners, budget);
+      if (hidden && !(open_sides_ && on_side(lo, hi))) hidden = covered(lo, hi, corners, budget);
     });
     return hidden;
   }
@@ -106,6 +113,13 @@ class Horizon {
     if (!before_(in_, s)) f(s, in_);
   }
 
+  // [lo, hi] is the one direction of a side of v's interior angle (a box
+  // that only touches the angle along an edge at v).
+  [[nodiscard]] bool on_side(const Dir& lo, const Dir& hi) const {
+    if (lo.half != hi.half || cross(lo.d, hi.d) != 0) return false;
+    return lo.half == 0 || (lo.half == in_.half && cross(lo.d, in_.d) == 0);
+  }
+
   // Spans [lo, hi] with occluder id where it has none yet or where id lies
   // in front of the one it has.
   void cover(const Dir& lo, const Dir& hi, int id) {
@@ -113,6 +127,7 @@ class Horizon {
     auto it = spans_.upper_bound(cursor);
     if (it != spans_.begin() && !before_(std::prev(it)->second.end, cursor)) --it;
     while (before_(cursor, hi)) {
+      ++steps_;
       if (it == spans_.end() || before_(hi, it->first)) {
         spans_.emplace(cursor, Span{hi, id});
         return;
@@ -162,6 +177,7 @@ class Horizon {
     if (it == spans_.begin()) return false;
     --it;
     for (;;) {
+      ++steps_;
       if (it == spans_.end() || before_(cursor, it->first) || before_(it->second.end, cursor)) return false;
       if (--budget < 0 || !beyond(it->second.occluder, corners)) return false;
       if (!before_(it->second.end, hi)) return true;
@@ -183,11 +199,13 @@ class Horizon {
 
   IPoint apex_;
   Dir ref_, in_;
+  bool open_sides_;
   Before before_;
   // The spans come and go by the thousand per search: their nodes are pooled.
   std::unique_ptr<std::pmr::unsynchronized_pool_resource> pool_;
   std::pmr::map<Dir, Span, Before> spans_;  // disjoint closed spans by their start
   std::vector<Occluder> occluders_;
+  mutable std::size_t steps_ = 0;
 };
 
 }  // namespace alphadecomp::detail

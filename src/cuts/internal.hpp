@@ -150,6 +150,13 @@ std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonal
 // number of edges the search looked at.
 std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v,
                                         const std::function<bool(VertexRef)>& wanted, std::size_t* visited = nullptr);
+// The same search, given up (none) once it has cost more than `budget`:
+// `work` grows by the edges it looked at and the spans of its horizon it
+// stepped over (which on some shapes grow like the square of what v sees:
+// rows of holes, each behind the ones before it over most of its directions).
+std::optional<std::vector<VertexRef>> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v,
+                                                       const std::function<bool(VertexRef)>& wanted, std::size_t& work,
+                                                       std::size_t budget);
 
 // A triangulation of P (the constrained Delaunay one of its edges), as plain
 // arrays: vertex ids run boundary by boundary (boundary k from offset[k]);

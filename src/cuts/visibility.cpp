@@ -9,6 +9,8 @@
 // test: see visible_vertices(const Triangulation&, ...) below.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <optional>
 
 #include "alphadecomp/cuts.hpp"
 #include "cuts/horizon.hpp"
@@ -19,26 +21,41 @@ std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonal
   return visible_vertices(shape, proper, v, [](VertexRef) { return true; });
 }
 
-std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v,
-                                        const std::function<bool(VertexRef)>& wanted, std::size_t* visited) {
+std::optional<std::vector<VertexRef>> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v,
+                                                       const std::function<bool(VertexRef)>& wanted, std::size_t& work,
+                                                       std::size_t budget) {
   const Corner c = corner(shape, v);
   const EdgeIndex& index = proper.index();
   const auto& edges = index.edges();
-  Horizon horizon(c);
+  Horizon horizon(c, /*open_sides=*/true);
   std::vector<VertexRef> out;
+  const std::size_t start = work;
+  bool over = false;
   index.by_distance(
       c.apex, [&](const EdgeIndex::Box& b) { return !horizon.hides(b); },
       [&](int id) {
         const BoundaryEdge& e = edges[static_cast<std::size_t>(id)];
         const VertexRef u{e.boundary, e.index};
-        if (visited) ++*visited;
+        ++work;
         if (!(u == v) && c.inside(e.a - c.apex) && !horizon.hides(e.a) && wanted(u) &&
             proper(std::min(u, v), std::max(u, v)))
           out.push_back(u);
         horizon.add(e.a, e.b);
       },
-      [](double) { return true; });
+      [&](double d) {
+        over = d != INFINITY && work - start + horizon.steps() > budget;
+        return !over;
+      });
+  if (over) return std::nullopt;
   std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v,
+                                        const std::function<bool(VertexRef)>& wanted, std::size_t* visited) {
+  std::size_t work = 0;
+  std::vector<VertexRef> out = *visible_vertices(shape, proper, v, wanted, work, SIZE_MAX);
+  if (visited) *visited += work;
   return out;
 }
 

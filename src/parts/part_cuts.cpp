@@ -93,25 +93,6 @@ class Concavities {
   std::vector<std::vector<IPoint>> grid_;
 };
 
-// c(v) for the diagonal from v towards w: v's concavity when the diagonal runs
-// strictly through the angle above pi that P's edges and the made cuts at v
-// leave (there is at most one such angle), else 0. With resolve_ends, only
-// when it also splits that angle into two of at most pi (it resolves v), so
-// that a minimum takes one cut, not a fan of slivers along its own boundary.
-double end_concavity(const Shape& shape, const Concavities& conc, VertexRef v, const IPoint& w,
-                     const std::vector<Cut>& made_at_v, bool resolve_ends) {
-  const double c = conc.at(v);
-  if (c == 0) return 0;
-  const auto wedge = made_at_v.empty() ? std::optional<detail::Corner>(conc.corner(v))
-                                       : detail::reflex_wedge(shape, v, made_at_v);
-  if (!wedge) return 0;
-  const detail::IVec d = w - wedge->apex;
-  // With no cut made, v is a reflex vertex of P and every diagonal enters its angle.
-  if (!made_at_v.empty() && !wedge->inside(d)) return 0;
-  if (resolve_ends && !(detail::at_most_pi(wedge->out, d) && detail::at_most_pi(d, wedge->in))) return 0;
-  return c;
-}
-
 // A diagonal with its ends on P's grid.
 struct GridCut {
   VertexRef from, to;
@@ -121,12 +102,16 @@ struct GridCut {
 
 class MadeCuts {
  public:
-  explicit MadeCuts(const Concavities& conc) : conc_(conc) {}
+  MadeCuts(const Shape& shape, const Concavities& conc) : shape_(shape), conc_(conc) {}
   void add(const Cut& c) {
     all_.push_back(c);
     grid_.emplace_back(conc_, c.from, c.to);
-    at_[c.from].push_back(c);
-    at_[c.to].push_back(c);
+    for (VertexRef v : {c.from, c.to}) {
+      At& at = at_[v];
+      at.cuts.push_back(c);
+      // Only a minimum's angle is asked for (end_concavity()).
+      if (conc_.at(v) > 0) at.wedge = detail::reflex_wedge(shape_, v, at.cuts);
+    }
     ends_[c.from.boundary].insert(c.from.index);
     ends_[c.to.boundary].insert(c.to.index);
   }
@@ -149,8 +134,11 @@ class MadeCuts {
   [[nodiscard]] const std::vector<Cut>& at(VertexRef v) const {
     static const std::vector<Cut> none;
     const auto it = at_.find(v);
-    return it == at_.end() ? none : it->second;
+    return it == at_.end() ? none : it->second.cuts;
   }
+  [[nodiscard]] bool has_cut_at(VertexRef v) const { return at_.count(v) > 0; }
+  // detail::reflex_wedge() of a minimum v with the made cuts at v (v must have one).
+  [[nodiscard]] const std::optional<detail::Corner>& wedge(VertexRef v) const { return at_.at(v).wedge; }
   // diagonals_cross() with every made cut, on ends taken to the grid once.
   // The cuts are tried from `hint` on, round to it; it is left at the one that crosses.
   [[nodiscard]] bool crossed_by(const GridCut& c, std::size_t& hint) const {
@@ -175,16 +163,40 @@ class MadeCuts {
   [[nodiscard]] const std::vector<Cut>& all() const { return all_; }
 
  private:
+  struct At {
+    std::vector<Cut> cuts;
+    std::optional<detail::Corner> wedge;
+  };
+  const Shape& shape_;
   const Concavities& conc_;
   std::vector<Cut> all_;
   std::vector<GridCut> grid_;
-  std::map<VertexRef, std::vector<Cut>> at_;
+  std::map<VertexRef, At> at_;
   std::map<int, std::set<int>> ends_;
 };
 
-double strength(const Shape& shape, const Concavities& conc, const GridCut& c, const MadeCuts& made) {
-  const double cs = end_concavity(shape, conc, c.from, c.b, made.at(c.from), conc.resolve_ends());
-  const double ct = end_concavity(shape, conc, c.to, c.a, made.at(c.to), conc.resolve_ends());
+// c(v) for the diagonal from v towards w: v's concavity when the diagonal runs
+// strictly through the angle above pi that P's edges and the made cuts at v
+// leave (there is at most one such angle), else 0. With resolve_ends, only
+// when it also splits that angle into two of at most pi (it resolves v), so
+// that a minimum takes one cut, not a fan of slivers along its own boundary.
+double end_concavity(const Concavities& conc, VertexRef v, const IPoint& w, const MadeCuts& made,
+                     bool resolve_ends) {
+  const double c = conc.at(v);
+  if (c == 0) return 0;
+  const bool cut = made.has_cut_at(v);
+  const std::optional<detail::Corner>& wedge = cut ? made.wedge(v) : std::optional<detail::Corner>(conc.corner(v));
+  if (!wedge) return 0;
+  const detail::IVec d = w - wedge->apex;
+  // With no cut made, v is a reflex vertex of P and every diagonal enters its angle.
+  if (cut && !wedge->inside(d)) return 0;
+  if (resolve_ends && !(detail::at_most_pi(wedge->out, d) && detail::at_most_pi(d, wedge->in))) return 0;
+  return c;
+}
+
+double strength(const Concavities& conc, const GridCut& c, const MadeCuts& made) {
+  const double cs = end_concavity(conc, c.from, c.b, made, conc.resolve_ends());
+  const double ct = end_concavity(conc, c.to, c.a, made, conc.resolve_ends());
   return (cs + ct) / conc.length(c.from, c.to);
 }
 
@@ -311,8 +323,13 @@ void for_each_candidate(const Shape& shape, const Concavities& conc, const PartC
   // average enough per minimum that all of them would cost more than that,
   // P is triangulated and the rest walk.
   constexpr double kTriangulation = 2;  // in edges looked at per vertex of P
+  const double triangulation = kTriangulation * static_cast<double>(shape.polygon.vertex_count());
   std::size_t looked_at = 0, searched = 0;
   bool may_walk = route == Route::Cheaper;
+  auto triangulate = [&] {
+    walk = detail::triangulate(shape);
+    may_walk = walk.has_value();  // none for P with two vertices on one grid point
+  };
   double deepest = 0;
   for (VertexRef v : conc.minima()) deepest = std::max(deepest, conc.at(v));
   for (VertexRef v : conc.minima()) {
@@ -323,22 +340,27 @@ void for_each_candidate(const Shape& shape, const Concavities& conc, const PartC
     };
     if (may_walk && !walk && searched > 0 &&
         static_cast<double>(looked_at) / static_cast<double>(searched) * static_cast<double>(conc.minima().size()) >
-            kTriangulation * static_cast<double>(shape.polygon.vertex_count())) {
-      walk = detail::triangulate(shape);
-      may_walk = walk.has_value();  // none for P with two vertices on one grid point
-    }
+            triangulation)
+      triangulate();
     // The bound reaches min_strength only within (c(v) + c(w)) D / min_strength
     // of v, and c(w) is at most the deepest minimum's concavity (in grid units;
     // the walk allows for the rounding).
     const double reach = (conc.at(v) + deepest) / o.min_strength * shape.diameter * shape.grid.scale;
-    std::vector<VertexRef> seen;
-    if (walk) {
-      seen = detail::visible_vertices(*walk, v, reach, wanted);
-    } else {
-      seen = detail::visible_vertices(shape, proper, v, wanted, &looked_at);
+    std::optional<std::vector<VertexRef>> seen;
+    if (!walk) {
+      // One search that costs more than the triangulation is given up for it.
+      std::size_t work = 0;
+      seen = detail::visible_vertices(shape, proper, v, wanted, work,
+                                      may_walk ? static_cast<std::size_t>(triangulation) : SIZE_MAX);
+      looked_at += work;
       ++searched;
+      if (!seen) {
+        triangulate();
+        if (!walk) seen = detail::visible_vertices(shape, proper, v, wanted, work, SIZE_MAX);
+      }
     }
-    for (VertexRef w : seen) f(std::min(v, w), std::max(v, w), (conc.at(v) + conc.at(w)) / conc.length(v, w));
+    if (walk) seen = detail::visible_vertices(*walk, v, reach, wanted);
+    for (VertexRef w : *seen) f(std::min(v, w), std::max(v, w), (conc.at(v) + conc.at(w)) / conc.length(v, w));
   }
 }
 
@@ -360,9 +382,9 @@ double part_cut_strength(const Shape& shape, const FeatureSet& features, VertexR
                          const std::vector<Cut>& made, const PartCutOptions& options) {
   check_options(options);
   const Concavities conc(shape, features, options);
-  MadeCuts m(conc);
+  MadeCuts m(shape, conc);
   for (const Cut& c : made) m.add(c);
-  return strength(shape, conc, GridCut(conc, std::min(s, t), std::max(s, t)), m);
+  return strength(conc, GridCut(conc, std::min(s, t), std::max(s, t)), m);
 }
 
 std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const PartCutOptions& options,
@@ -394,7 +416,7 @@ std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const
   // The made cut that last crossed a candidate from each minimum: the likely
   // one to cross the next (any crossing cut gives the same answer).
   std::vector<std::size_t> last_crossing(conc.minima().size(), 0);
-  MadeCuts made(conc);
+  MadeCuts made(shape, conc);
   while (next < fresh.size() || !rescored.empty()) {
     Entry e;
     if (next < fresh.size() && (rescored.empty() || rescored.top() < fresh[next])) {
@@ -404,11 +426,14 @@ std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const
       rescored.pop();
     }
     const GridCut g(conc, e.from, e.to);
-    // A made cut stays made, so a crossed candidate is out for good, whatever
-    // its strength: dropped before it is scored.
-    if (made.crossed_by(g, last_crossing[conc.slot(conc.at(e.from) > 0 ? e.from : e.to)])) continue;
-    const double now = strength(shape, conc, g, made);
+    // A candidate too weak now, or crossed by a made cut, is out for good:
+    // strength only falls, and a made cut stays made. The strength goes
+    // first, since it is the cheap test and fails for most candidates (every
+    // one at an end resolved already, whatever it meets): the crossing test
+    // looks at every made cut.
+    const double now = strength(conc, g, made);
     if (!(now >= options.min_strength)) continue;
+    if (made.crossed_by(g, last_crossing[conc.slot(conc.at(e.from) > 0 ? e.from : e.to)])) continue;
     if (now < e.strength) {
       rescored.push({now, e.from, e.to});
       continue;
@@ -431,7 +456,7 @@ std::string check_part_cuts(const Shape& shape, const FeatureSet& features, cons
                             const PartCutOptions& options) {
   check_options(options);
   const Concavities conc(shape, features, options);
-  MadeCuts made(conc);
+  MadeCuts made(shape, conc);
   for (const Cut& c : cuts) {
     if (conc.at(c.from) == 0 && conc.at(c.to) == 0)
       return "part cut " + std::to_string(made.all().size()) + " joins two vertices that are no pocket minima";
@@ -443,7 +468,7 @@ std::string check_part_cuts(const Shape& shape, const FeatureSet& features, cons
   for (const Cut& c : candidates(shape, conc, options, Route::Search)) {
     if (std::any_of(cuts.begin(), cuts.end(), [&](const Cut& m) { return same(m, c); })) continue;
     if (made.crossed_by(c)) continue;
-    const double s = strength(shape, conc, GridCut(conc, c.from, c.to), made);
+    const double s = strength(conc, GridCut(conc, c.from, c.to), made);
     if (s >= options.min_strength && keeps_parts(shape, sums, c, made, least_area)) {
       return "part cut left out: the diagonal from vertex " + std::to_string(c.from.boundary) + ":" +
              std::to_string(c.from.index) + " to " + std::to_string(c.to.boundary) + ":" +
