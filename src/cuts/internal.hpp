@@ -147,13 +147,14 @@ class ProperDiagonals {
 std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v);
 // The same, only among the u for which wanted(u) holds (tested before the
 // exact test, which is the costly part); `visited`, when given, grows by the
-// number of edges the search looked at.
+// search's cost (as `work` below).
 std::vector<VertexRef> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v,
                                         const std::function<bool(VertexRef)>& wanted, std::size_t* visited = nullptr);
 // The same search, given up (none) once it has cost more than `budget`:
-// `work` grows by the edges it looked at and the spans of its horizon it
-// stepped over (which on some shapes grow like the square of what v sees:
-// rows of holes, each behind the ones before it over most of its directions).
+// `work` grows by its cost, the edges it looked at and the spans of its
+// horizon it stepped over (which on some shapes grow like the square of what
+// v sees: rows of holes, each behind the ones before it over most of its
+// directions).
 std::optional<std::vector<VertexRef>> visible_vertices(const Shape& shape, const ProperDiagonals& proper, VertexRef v,
                                                        const std::function<bool(VertexRef)>& wanted, std::size_t& work,
                                                        std::size_t budget);

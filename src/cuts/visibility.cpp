@@ -46,6 +46,7 @@ std::optional<std::vector<VertexRef>> visible_vertices(const Shape& shape, const
         over = d != INFINITY && work - start + horizon.steps() > budget;
         return !over;
       });
+  work += horizon.steps();
   if (over) return std::nullopt;
   std::sort(out.begin(), out.end());
   return out;

@@ -71,6 +71,13 @@ class Concavities {
   [[nodiscard]] const IPoint& grid(VertexRef v) const {
     return grid_[static_cast<std::size_t>(v.boundary)][static_cast<std::size_t>(v.index)];
   }
+  // detail::corner(shape, v) of any vertex, from the grid points kept.
+  [[nodiscard]] detail::Corner any_corner(VertexRef v) const {
+    const std::vector<IPoint>& ring = grid_[static_cast<std::size_t>(v.boundary)];
+    const std::size_t n = ring.size(), i = static_cast<std::size_t>(v.index);
+    const IPoint& apex = ring[i];
+    return {apex, ring[(i + 1) % n] - apex, ring[(i + n - 1) % n] - apex};
+  }
   [[nodiscard]] double at(VertexRef v) const {
     return value_[static_cast<std::size_t>(v.boundary)][static_cast<std::size_t>(v.index)];
   }
@@ -235,8 +242,8 @@ class BoundarySums {
 // first edge clockwise from the one it came in by. Infinite when the face is
 // no part cut off: the walk comes back along the diagonal the other way (it
 // joins two boundaries) or runs clockwise (round a hole, outside it).
-double side_area(const Shape& shape, const BoundarySums& sums, const Cut& c, VertexRef s, VertexRef t,
-                 const MadeCuts& made) {
+double side_area(const Shape& shape, const Concavities& conc, const BoundarySums& sums, const Cut& c, VertexRef s,
+                 VertexRef t, const MadeCuts& made) {
   const Polygon& p = shape.polygon;
   const std::size_t limit = 2 * made.all().size() + 4;
   auto at = [&](VertexRef v) {
@@ -251,13 +258,13 @@ double side_area(const Shape& shape, const BoundarySums& sums, const Cut& c, Ver
     twice += a.x * b.y - b.x * a.y;
     // Along P's edges from v to the next vertex that ends a cut, then along a cut.
     for (;;) {
-      const detail::Corner corner = detail::corner(shape, v);
-      const IPoint apex = detail::grid_vertex(shape, v);
-      const detail::IVec back = detail::grid_vertex(shape, u) - apex;
+      const detail::Corner corner = conc.any_corner(v);
+      const IPoint& apex = corner.apex;
+      const detail::IVec back = conc.grid(u) - apex;
       VertexRef next{-1, -1};
       detail::IVec best = corner.out;
       auto consider = [&](VertexRef w) {
-        const detail::IVec d = detail::grid_vertex(shape, w) - apex;
+        const detail::IVec d = conc.grid(w) - apex;
         if (corner.before(d, back) && corner.before(best, d)) {
           best = d;
           next = w;
@@ -286,11 +293,11 @@ double side_area(const Shape& shape, const BoundarySums& sums, const Cut& c, Ver
 // Whether the diagonal c leaves two parts of at least min_part_area of P's
 // area with the cuts made. Parts only shrink as cuts are made, so a diagonal
 // that fails once fails for good.
-bool keeps_parts(const Shape& shape, const BoundarySums& sums, const Cut& c, const MadeCuts& made,
-                 double least_area) {
+bool keeps_parts(const Shape& shape, const Concavities& conc, const BoundarySums& sums, const Cut& c,
+                 const MadeCuts& made, double least_area) {
   if (!(least_area > 0)) return true;
-  return side_area(shape, sums, c, c.from, c.to, made) >= least_area &&
-         side_area(shape, sums, c, c.to, c.from, made) >= least_area;
+  return side_area(shape, conc, sums, c, c.from, c.to, made) >= least_area &&
+         side_area(shape, conc, sums, c, c.to, c.from, made) >= least_area;
 }
 
 Cut diagonal(const Concavities& conc, VertexRef s, VertexRef t) {
@@ -319,17 +326,15 @@ void for_each_candidate(const Shape& shape, const Concavities& conc, const PartC
   // The search costs about what hides the vertices v sees, which on some
   // shapes (long spikes) is most of P for every minimum; the walk costs what
   // v sees, after a triangulation of P that costs about as much as the search
-  // looking at 2n edges. So the search goes first, and once it has cost on
-  // average enough per minimum that all of them would cost more than that,
-  // P is triangulated and the rest walk.
+  // looking at kTriangulation * n edges. So the search goes first, and as
+  // soon as it has cost on average enough per minimum that all of them would
+  // cost more than that (checked during each search too), P is triangulated
+  // and the rest walk, the minimum whose search was given up included.
   constexpr double kTriangulation = 2;  // in edges looked at per vertex of P
   const double triangulation = kTriangulation * static_cast<double>(shape.polygon.vertex_count());
+  const auto minima = static_cast<double>(conc.minima().size());
   std::size_t looked_at = 0, searched = 0;
   bool may_walk = route == Route::Cheaper;
-  auto triangulate = [&] {
-    walk = detail::triangulate(shape);
-    may_walk = walk.has_value();  // none for P with two vertices on one grid point
-  };
   double deepest = 0;
   for (VertexRef v : conc.minima()) deepest = std::max(deepest, conc.at(v));
   for (VertexRef v : conc.minima()) {
@@ -338,25 +343,27 @@ void for_each_candidate(const Shape& shape, const Concavities& conc, const PartC
       const double length = conc.length(v, w);
       return length >= o.min_length && (conc.at(v) + conc.at(w)) / length >= o.min_strength;
     };
-    if (may_walk && !walk && searched > 0 &&
-        static_cast<double>(looked_at) / static_cast<double>(searched) * static_cast<double>(conc.minima().size()) >
-            triangulation)
-      triangulate();
     // The bound reaches min_strength only within (c(v) + c(w)) D / min_strength
     // of v, and c(w) is at most the deepest minimum's concavity (in grid units;
     // the walk allows for the rounding).
-    const double reach = (conc.at(v) + deepest) / o.min_strength * shape.diameter * shape.grid.scale;
+    // No two points of P are farther apart than D: a reach beyond it (with
+    // room for the rounding to the grid) limits nothing, and the walk need
+    // not measure its edges.
+    double reach = (conc.at(v) + deepest) / o.min_strength * shape.diameter * shape.grid.scale;
+    if (reach > 1.01 * shape.diameter * shape.grid.scale + 4) reach = INFINITY;
     std::optional<std::vector<VertexRef>> seen;
     if (!walk) {
-      // One search that costs more than the triangulation is given up for it.
-      std::size_t work = 0;
-      seen = detail::visible_vertices(shape, proper, v, wanted, work,
-                                      may_walk ? static_cast<std::size_t>(triangulation) : SIZE_MAX);
-      looked_at += work;
+      // The most this search may cost before the average so far makes all
+      // the minima cost more than the triangulation.
+      const double budget = triangulation * static_cast<double>(searched + 1) / minima - static_cast<double>(looked_at);
+      seen = detail::visible_vertices(shape, proper, v, wanted, looked_at,
+                                      may_walk ? static_cast<std::size_t>(std::max(0.0, budget)) : SIZE_MAX);
       ++searched;
       if (!seen) {
-        triangulate();
-        if (!walk) seen = detail::visible_vertices(shape, proper, v, wanted, work, SIZE_MAX);
+        walk = detail::triangulate(shape);
+        may_walk = false;
+        // None for P with two vertices on one grid point: the search then.
+        if (!walk) seen = detail::visible_vertices(shape, proper, v, wanted, looked_at, SIZE_MAX);
       }
     }
     if (walk) seen = detail::visible_vertices(*walk, v, reach, wanted);
@@ -439,7 +446,7 @@ std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const
       continue;
     }
     Cut c = diagonal(conc, e.from, e.to);
-    if (!keeps_parts(shape, sums, c, made, least_area)) continue;
+    if (!keeps_parts(shape, conc, sums, c, made, least_area)) continue;
     c.score = now;
     made.add(c);
   }
@@ -469,7 +476,7 @@ std::string check_part_cuts(const Shape& shape, const FeatureSet& features, cons
     if (std::any_of(cuts.begin(), cuts.end(), [&](const Cut& m) { return same(m, c); })) continue;
     if (made.crossed_by(c)) continue;
     const double s = strength(conc, GridCut(conc, c.from, c.to), made);
-    if (s >= options.min_strength && keeps_parts(shape, sums, c, made, least_area)) {
+    if (s >= options.min_strength && keeps_parts(shape, conc, sums, c, made, least_area)) {
       return "part cut left out: the diagonal from vertex " + std::to_string(c.from.boundary) + ":" +
              std::to_string(c.from.index) + " to " + std::to_string(c.to.boundary) + ":" +
              std::to_string(c.to.index) + " crosses no cut and has strength " + std::to_string(s) +
