@@ -345,10 +345,9 @@ void for_each_candidate(const Shape& shape, const Concavities& conc, const PartC
     };
     // The bound reaches min_strength only within (c(v) + c(w)) D / min_strength
     // of v, and c(w) is at most the deepest minimum's concavity (in grid units;
-    // the walk allows for the rounding).
-    // No two points of P are farther apart than D: a reach beyond it (with
-    // room for the rounding to the grid) limits nothing, and the walk need
-    // not measure its edges.
+    // the walk allows for the rounding). No two points of P are farther apart
+    // than D, so a reach beyond it (with room for the rounding) limits nothing
+    // and the walk is given none: it need not measure the edges it crosses.
     double reach = (conc.at(v) + deepest) / o.min_strength * shape.diameter * shape.grid.scale;
     if (reach > 1.01 * shape.diameter * shape.grid.scale + 4) reach = INFINITY;
     std::optional<std::vector<VertexRef>> seen;
