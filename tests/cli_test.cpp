@@ -26,6 +26,14 @@ CliRun run_cli(const std::string& args) {
   return alphadecomp::testing::run_shell(std::string(ALPHADECOMP_CLI) + " " + args);
 }
 
+std::vector<json> json_lines(const std::string& text) {
+  std::stringstream ss(text);
+  std::string line;
+  std::vector<json> rows;
+  while (std::getline(ss, line)) rows.push_back(json::parse(line));
+  return rows;
+}
+
 const char* kElbow = "POLYGON ((0 0, 10 0, 10 3, 3 3, 3 10, 0 10, 0 0))";
 const char* kComb =
     "POLYGON ((0 0, 60 0, 60 40, 52 40, 52 10, 44 10, 44 40, 36 40, 36 10, 28 10, 28 40, 20 40, 20 10, 12 10, 12 40, "
@@ -268,13 +276,31 @@ TEST(Cli, BatchStreamsInlineGeometryAndPaths) {
                                                   R"({"type":"Polygon","coordinates":[[[0,0],[4,0],[4,4],[0,4],[0,0]]]})" + "\n");
   const CliRun r = run_cli("batch --stream --no-timing < " + lines.string());
   ASSERT_EQ(r.code, 0) << r.out;
-  std::stringstream ss(r.out);
-  std::string line;
-  std::vector<json> rows;
-  while (std::getline(ss, line)) rows.push_back(json::parse(line));
+  const std::vector<json> rows = json_lines(r.out);
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[1]["components"].size(), 2u);
   EXPECT_EQ(rows[2]["components"].size(), 1u);
+}
+
+TEST(Cli, BatchStreamReadsPathsThatStartLikeAWktKeywordAsPaths) {
+  TempDir t;
+  const fs::path named_polygon = t.write("polygon-1.wkt", kElbow);
+  fs::create_directory(t.path() / "multipolygons");
+  t.write("multipolygons/a.wkt", kComb);
+  const fs::path with_blank = t.write("polygon (copy).wkt", kElbow);
+  t.write("lines.txt", named_polygon.filename().string() + "\n" + "multipolygons/a.wkt\n" +
+                                                  with_blank.filename().string() + "\n" + "polygon ((0 0, 4 0, 4 4, 0 0))\n");
+  // Relative paths, as a user in the shapes' folder types them.
+  const CliRun r = alphadecomp::testing::run_shell("cd '" + t.path().string() + "' && " + std::string(ALPHADECOMP_CLI) +
+                                                   " batch --stream --no-timing < lines.txt");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::vector<json> rows = json_lines(r.out);
+  ASSERT_EQ(rows.size(), 4u);
+  for (int i = 0; i < 3; ++i) EXPECT_FALSE(rows[i].contains("error")) << rows[i].dump();
+  EXPECT_EQ(rows[0]["input"], "polygon-1.wkt");
+  EXPECT_EQ(rows[1]["input"], "multipolygons/a.wkt");
+  EXPECT_EQ(rows[2]["input"], "polygon (copy).wkt");
+  EXPECT_EQ(rows[3]["input"], "line-4");
 }
 
 TEST(Cli, InfoOnEveryAcd2dPolygon) {

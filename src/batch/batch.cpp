@@ -249,18 +249,36 @@ std::string input_label(const BatchInput& input) {
   return input.source;
 }
 
+namespace {
+
+// WKT's keyword (any case) ends where its text goes on with a blank or '(';
+// "polygon-1.wkt" or "polygons/a.wkt" go on with a name, so they are paths.
+bool opens_like_wkt(const std::string& line) {
+  std::string head = line.substr(0, 13);
+  std::transform(head.begin(), head.end(), head.begin(), [](unsigned char c) { return std::toupper(c); });
+  for (const std::string_view keyword : {"POLYGON", "MULTIPOLYGON"}) {
+    if (head.rfind(keyword, 0) != 0) continue;
+    if (head.size() == keyword.size()) return true;
+    const char next = head[keyword.size()];
+    return next == '(' || next == ' ' || next == '\t';
+  }
+  return false;
+}
+
+}  // namespace
+
 // A stream line is a geometry when it opens like one (GeoJSON's '{', WKT's
-// keyword in any case) and a path otherwise, so that one stream can mix
-// files and geometries from a database. What has no file name to give (a
-// geometry, or a line with a NUL byte, which no path holds) is named by its
-// line number, which stays unique in the stream.
+// keyword) and a path otherwise, so that one stream can mix files and
+// geometries from a database; a line naming a file that exists is that file,
+// however it opens. What has no file name to give (a geometry, or a line
+// with a NUL byte, which no path holds) is named by its line number, which
+// stays unique in the stream.
 BatchInput stream_input(const std::string& raw, std::size_t line_number) {
   BatchInput in;
   in.source = trim(raw);
-  std::string head = in.source.substr(0, 12);
-  std::transform(head.begin(), head.end(), head.begin(), [](unsigned char c) { return std::toupper(c); });
-  in.inline_geometry = !in.source.empty() &&
-                       (in.source[0] == '{' || head.rfind("POLYGON", 0) == 0 || head.rfind("MULTIPOLYGON", 0) == 0);
+  std::error_code ec;
+  in.inline_geometry = !in.source.empty() && (in.source[0] == '{' || opens_like_wkt(in.source)) &&
+                       in.source.find('\0') == std::string::npos && !fs::is_regular_file(in.source, ec);
   if (in.inline_geometry) {
     in.name = "line-" + std::to_string(line_number);
     in.group = "stream";
