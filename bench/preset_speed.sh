@@ -5,6 +5,8 @@
 # chunk to chunk; prints the median of summary.csv's total_ms for each preset
 # and their ratio. Usage: bench/preset_speed.sh [CLI]
 set -euo pipefail
+# A data folder the caller names is relative to the caller, not to the repository.
+if [ -n "${ALPHADECOMP_DATA:-}" ]; then ALPHADECOMP_DATA=$(realpath -m -- "$ALPHADECOMP_DATA"); fi
 cd "$(dirname "$0")/.."
 cli=${1:-build/alphadecomp}
 data=${ALPHADECOMP_DATA:-../shared/data}/mpeg7

@@ -9,6 +9,8 @@
 # whose defaults are the paper's). Exits 0 when everything matches, 1 and the
 # first differences otherwise.
 set -euo pipefail
+# A data folder the caller names is relative to the caller, not to the repository.
+if [ -n "${ALPHADECOMP_DATA:-}" ]; then ALPHADECOMP_DATA=$(realpath -m -- "$ALPHADECOMP_DATA"); fi
 cd "$(dirname "$0")/.."
 ref=${1:?usage: check-paper-preset.sh REFERENCE_CLI [OUR_CLI] [--jobs N]}
 ours=${2:-build/alphadecomp}

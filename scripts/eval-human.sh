@@ -22,6 +22,9 @@
 # Writes OUT_DIR/report.json (gt_eval's report), OUT_DIR/cv.json and prints
 # the table of docs/results.md. Skips (exit 0) when the split is absent.
 set -euo pipefail
+# Paths the caller names in the environment are relative to the caller, not to the repository.
+if [ -n "${ALPHADECOMP_DATA:-}" ]; then ALPHADECOMP_DATA=$(realpath -m -- "$ALPHADECOMP_DATA"); fi
+if [ -n "${GT_EVAL:-}" ]; then GT_EVAL=$(realpath -m -- "$GT_EVAL"); fi
 cd "$(dirname "$0")/.."
 cli=build/alphadecomp
 out=""

@@ -3,6 +3,8 @@
 # ../shared/data/mpeg7 and writes docs/results.md, with galleries under
 # out/paper/. Usage: scripts/reproduce-paper.sh [--jobs N]
 set -euo pipefail
+# A data folder the caller names is relative to the caller, not to the repository.
+if [ -n "${ALPHADECOMP_DATA:-}" ]; then ALPHADECOMP_DATA=$(realpath -m -- "$ALPHADECOMP_DATA"); fi
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
 if [ "${1:-}" = "--jobs" ]; then jobs=$2; fi
