@@ -13,12 +13,14 @@
 #include <numeric>
 #include <optional>
 #include <set>
+#include <span>
 #include <sstream>
 #include <string>
 #include <tuple>
 
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/geometry.hpp"
+#include "cuts/edge_index.hpp"
 #include "geometry/exact.hpp"
 #include "geometry/sweep.hpp"
 
@@ -165,6 +167,8 @@ class Locations {
   std::vector<sweep::Location> found_;
 };
 
+using Segment = std::pair<IPoint, IPoint>;
+
 // Where a vertex of a touching contact may move: a grid point next to it that
 // lies strictly inside P (into P's interior angle there), or failing that one
 // strictly outside P on the vertex's own side (into its own hole, or out of the
@@ -174,7 +178,7 @@ class Locations {
 class Nudge {
  public:
   // `near` holds the edges of the contact: the new edges must not meet them.
-  Nudge(int boundary, const IRing& r, std::size_t i, const std::vector<std::pair<IPoint, IPoint>>& near)
+  Nudge(int boundary, const IRing& r, std::size_t i, std::span<const Segment> near)
       : own_(boundary), near_(near) {
     const std::size_t n = r.size();
     p_ = r[(i + n - 1) % n];
@@ -298,7 +302,7 @@ class Nudge {
 
   static constexpr double kMaxSteps = 4096;
   int own_;  // the vertex's boundary
-  const std::vector<std::pair<IPoint, IPoint>>& near_;
+  std::span<const Segment> near_;
   mutable const Locations* where_ = nullptr;
   IPoint p_, v_, q_;
   double mx_ = 0, my_ = 0, shortest_ = 0;
@@ -317,9 +321,6 @@ std::vector<std::pair<EdgeRef, EdgeRef>> contact_pairs(sweep::Contacts c) {
   c.meeting.insert(c.meeting.end(), c.close.begin(), c.close.end());
   return c.meeting;
 }
-std::vector<std::pair<EdgeRef, EdgeRef>> contact_pairs(const sweep::Rings& rings) {
-  return contact_pairs(sweep::contacts(rings));
-}
 
 // Of the endpoints f0, f1, e0, e1 (0..3), the one closest to the other
 // segment, if it lies within one grid step of it; otherwise -1.
@@ -337,22 +338,52 @@ int endpoint_within_a_step(const IPoint& e0, const IPoint& e1, const IPoint& f0,
   return d[best] <= 1 ? best : -1;
 }
 
-// Whether an edge at one of the vertices `moved` crosses another edge of p:
-// one pass over the edges for each such vertex.
-bool moved_edges_cross(const IPolygon& p, const std::set<std::pair<int, int>>& moved) {
+// The pairs of edges of p that meet, one of them an edge at one of the
+// vertices `at`, each pair once with the smaller EdgeRef first, sorted (what
+// sweep::meeting_edges() reports of those edges): one pass over the edges
+// against an index of the few edges at `at`.
+std::vector<std::pair<EdgeRef, EdgeRef>> meeting_at(const IPolygon& p, const std::set<std::pair<int, int>>& at) {
+  std::vector<std::pair<EdgeRef, EdgeRef>> out;
+  if (at.empty()) return out;
   const sweep::Rings rings = sweep::rings_of(p);
-  for (const auto& [k, i] : moved) {
+  std::vector<detail::BoundaryEdge> edges;
+  for (const auto& [k, i] : at) {
     const int n = static_cast<int>(ring_of(p, k).size());
-    for (const EdgeRef e : {EdgeRef{k, (i + n - 1) % n}, EdgeRef{k, i}}) {
-      const auto [a, b] = edge_of(rings, e);
-      for (std::size_t r = 0; r < rings.size(); ++r)
-        for (std::size_t j = 0; j < rings[r]->size(); ++j) {
-          const auto [c, d] = edge_of(rings, EdgeRef{static_cast<int>(r), static_cast<int>(j)});
-          if (exact::segments_cross(a, b, c, d)) return true;
-        }
+    for (const int j : {(i + n - 1) % n, i}) {
+      const auto [a, b] = edge_of(rings, EdgeRef{k, j});
+      edges.push_back({k, j, a, b});
     }
   }
-  return false;
+  std::sort(edges.begin(), edges.end(), [](const auto& x, const auto& y) {
+    return std::tie(x.boundary, x.index) < std::tie(y.boundary, y.index);
+  });
+  edges.erase(std::unique(edges.begin(), edges.end(),
+                          [](const auto& x, const auto& y) { return x.boundary == y.boundary && x.index == y.index; }),
+              edges.end());
+  const detail::EdgeIndex index(edges);
+  const auto& indexed = index.edges();
+  for (std::size_t k = 0; k < rings.size(); ++k) {
+    const IRing& r = *rings[k];
+    for (std::size_t j = 0; j < r.size(); ++j) {
+      const IPoint& c = r[j];
+      const IPoint& d = r[j + 1 == r.size() ? 0 : j + 1];
+      const EdgeRef f{static_cast<int>(k), static_cast<int>(j)};
+      index.any_near_segment(c, d, [&](int id) {
+        const detail::BoundaryEdge& e = indexed[static_cast<std::size_t>(id)];
+        if ((e.boundary != f.boundary || e.index != f.index) && exact::segments_meet(e.a, e.b, c, d)) {
+          const EdgeRef x{e.boundary, e.index};
+          out.push_back(std::tie(x.boundary, x.index) < std::tie(f.boundary, f.index) ? std::pair{x, f} : std::pair{f, x});
+        }
+        return false;
+      });
+    }
+  }
+  auto key = [](const std::pair<EdgeRef, EdgeRef>& q) {
+    return std::tuple{q.first.boundary, q.first.index, q.second.boundary, q.second.index};
+  };
+  std::sort(out.begin(), out.end(), [&](const auto& x, const auto& y) { return key(x) < key(y); });
+  out.erase(std::unique(out.begin(), out.end(), [&](const auto& x, const auto& y) { return key(x) == key(y); }), out.end());
+  return out;
 }
 
 // Clipper's strictly simple output may still let rings touch: a hole at a
@@ -360,14 +391,17 @@ bool moved_edges_cross(const IPolygon& p, const std::set<std::pair<int, int>>& m
 // edge. Later stages need P simple (the medial axis needs the two sides of P
 // apart), so each touching vertex moves one grid step (2^-27 of the extent)
 // into P's interior angle there, which opens the contact into a neck.
-// `first` holds sweep::contacts() of p as it comes in.
-void separate_touching(IPolygon& p, const sweep::Contacts& first) {
+// `first` holds sweep::contacts() of p as it comes in; when no step opens
+// every contact, the error is thrown with `last` holding sweep::contacts() of
+// p as it is left.
+void separate_touching(IPolygon& p, const sweep::Contacts& first, sweep::Contacts& last) {
   // Rounds go on while they leave fewer contacts than before (a vertex that
   // waits, or a new contact a step made, takes another); contacts that steps
   // only shuffle around end them.
   std::size_t fewest = std::numeric_limits<std::size_t>::max();
   for (int round = 0, idle = 0; round < 16 && idle < 3; ++round) {
-    const auto pairs = round == 0 ? contact_pairs(first) : contact_pairs(sweep::rings_of(p));
+    last = round == 0 ? first : sweep::contacts(sweep::rings_of(p));
+    const auto pairs = contact_pairs(last);
     idle = pairs.size() < fewest ? 0 : idle + 1;
     fewest = std::min(fewest, pairs.size());
     if (pairs.empty()) return;
@@ -405,19 +439,29 @@ void separate_touching(IPolygon& p, const sweep::Contacts& first) {
     std::sort(moves.begin(), moves.end());
     moves.erase(std::unique(moves.begin(), moves.end()), moves.end());
     const IPolygon before = p;
-    // The edges each vertex of a contact touches: its moved edges must stay off them.
-    std::map<std::pair<int, int>, std::vector<std::pair<IPoint, IPoint>>> near;
+    // The edges each vertex of a contact touches: its moved edges must stay
+    // off them. By vertex (boundary, index), in one sorted array.
+    std::vector<std::pair<std::pair<int, int>, Segment>> touched;
+    touched.reserve(4 * pairs.size());
     auto segment = [&](const EdgeRef& e) {
       const IRing& r = ring_of(before, e.boundary);
-      return std::pair{r[static_cast<std::size_t>(e.index)], r[(static_cast<std::size_t>(e.index) + 1) % r.size()]};
+      return Segment{r[static_cast<std::size_t>(e.index)], r[(static_cast<std::size_t>(e.index) + 1) % r.size()]};
     };
     for (const auto& [e, f] : pairs) {
       for (const auto& [from, to] : {std::pair{e, f}, std::pair{f, e}}) {
         const int n = static_cast<int>(ring_of(before, from.boundary).size());
-        near[{from.boundary, from.index}].push_back(segment(to));
-        near[{from.boundary, (from.index + 1) % n}].push_back(segment(to));
+        touched.emplace_back(std::pair{from.boundary, from.index}, segment(to));
+        touched.emplace_back(std::pair{from.boundary, (from.index + 1) % n}, segment(to));
       }
     }
+    std::stable_sort(touched.begin(), touched.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::vector<std::pair<int, int>> near_vertex(touched.size());
+    std::vector<Segment> near(touched.size());
+    for (std::size_t j = 0; j < touched.size(); ++j) std::tie(near_vertex[j], near[j]) = touched[j];
+    auto near_of = [&](int k, int i) {
+      const auto [lo, hi] = std::equal_range(near_vertex.begin(), near_vertex.end(), std::pair{k, i});
+      return std::span<const Segment>(near.data() + (lo - near_vertex.begin()), static_cast<std::size_t>(hi - lo));
+    };
     // Where several vertices coincide, only the last moves in this round:
     // moving two of them at once can make their edges cross.
     std::set<std::pair<i64, i64>> moved;
@@ -427,7 +471,7 @@ void separate_touching(IPolygon& p, const sweep::Contacts& first) {
       const auto [k, i] = *it;
       const IPoint at = ring_of(before, k)[static_cast<std::size_t>(i)];
       if (!moved.insert({at.x, at.y}).second) continue;
-      nudges.emplace_back(*it, Nudge(k, ring_of(before, k), static_cast<std::size_t>(i), near[{k, i}]));
+      nudges.emplace_back(*it, Nudge(k, ring_of(before, k), static_cast<std::size_t>(i), near_of(k, i)));
       nudges.back().second.neighbours(candidates);
     }
     // Most vertices step to a neighbour inside P: their neighbours are
@@ -471,14 +515,18 @@ void separate_touching(IPolygon& p, const sweep::Contacts& first) {
     // the contact: such a step is taken back (the vertex counts as stuck).
     // Steps to a neighbour need no check: each lands strictly inside P as it
     // was, never where another vertex was. Only a crossing at an edge of a
-    // vertex in `far` undoes anything, so when a direct test of those few
-    // edges finds none, the sweep below would undo nothing and is skipped.
-    constexpr std::size_t kDirectTest = 16;  // far vertices, each a pass over the edges
-    const bool may_cross = far.size() > kDirectTest || moved_edges_cross(p, far);
-    for (bool undone = !far.empty() && may_cross; undone;) {
+    // vertex in `far` undoes anything, so only the edges that meet those are
+    // looked at, pair by pair in order, each pass over the vertices of `far`
+    // still away from where they were.
+    for (bool undone = !far.empty(); undone;) {
       undone = false;
+      for (auto it = far.begin(); it != far.end();) {
+        const auto [k, i] = *it;
+        it = ring_of(p, k)[static_cast<std::size_t>(i)] == ring_of(before, k)[static_cast<std::size_t>(i)] ? far.erase(it)
+                                                                                                           : std::next(it);
+      }
       const sweep::Rings rings = sweep::rings_of(p);
-      for (const auto& [e, f] : sweep::meeting_edges(rings, kEveryPair)) {
+      for (const auto& [e, f] : meeting_at(p, far)) {
         const auto [a, b] = edge_of(rings, e);
         const auto [c, d] = edge_of(rings, f);
         if (!exact::segments_cross(a, b, c, d)) continue;
@@ -500,7 +548,8 @@ void separate_touching(IPolygon& p, const sweep::Contacts& first) {
         }))
       throw *stuck;
   }
-  if (!contact_pairs(sweep::rings_of(p)).empty()) throw GeometryError("cannot separate boundaries that touch");
+  last = sweep::contacts(sweep::rings_of(p));
+  if (!contact_pairs(last).empty()) throw GeometryError("cannot separate boundaries that touch");
 }
 
 // Where two edges meet: the end points that lie on the other edge, or failing
@@ -566,7 +615,6 @@ std::vector<IPoint> contact_points(const IPolygon& p, const sweep::Contacts& con
   return at;
 }
 
-std::vector<IPoint> contact_points(const IPolygon& p) { return contact_points(p, sweep::contacts(sweep::rings_of(p))); }
 
 // Of the sorted points `at`, those within `reach` grid steps (in x and in y)
 // of one of `left`.
@@ -603,9 +651,9 @@ IPolygon close_contacts(const IPolygon& p, const sweep::Contacts& contacts, i64 
 // Moving a vertex of a contact can leave a hole on the wrong side of the outer
 // ring where the two share a run of collinear edges (fuzzing found one: a
 // sliver hole left outside, so P's area was wrong). Every hole must stay
-// inside the outer ring.
+// inside the outer ring. p has no contacts left.
 void require_nested(const IPolygon& p) {
-  if (!sweep::is_simple_and_nested(p))
+  if (!sweep::is_nested(p))
     throw GeometryError("a hole left the outer ring while separating contacts", p.holes.empty() ? 0 : 1, 0);
 }
 
@@ -641,9 +689,10 @@ IPolygon open_contacts(const Grid& g, IPolygon ip) {
     IPolygon opened = ip;
     // The contacts of ip, found once for the nudging and for the squares.
     const sweep::Contacts contacts = sweep::contacts(sweep::rings_of(ip));
+    sweep::Contacts left;
     bool nested = true;
     try {
-      separate_touching(opened, contacts);
+      separate_touching(opened, contacts, left);
       nested = false;
       require_nested(opened);
       return opened;
@@ -651,7 +700,7 @@ IPolygon open_contacts(const Grid& g, IPolygon ip) {
       if (half > 256) throw unseparable(g, opened, e);
       try {
         // When nudging let a hole out of the outer ring, every contact is closed.
-        ip = close_contacts(ip, contacts, half, nested ? contact_points(opened) : std::vector<IPoint>{});
+        ip = close_contacts(ip, contacts, half, nested ? contact_points(opened, left) : std::vector<IPoint>{});
       } catch (const GeometryError& closing) {
         throw unseparable(g, ip, closing);
       }

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <iterator>
 #include <memory_resource>
 #include <set>
 #include <type_traits>
@@ -101,14 +102,22 @@ struct Event {
   bool operator<(const Event& o) const { return key < o.key || (key == o.key && order < o.order); }
 };
 
+// A vertex: the edge that starts there in ring order and the one before it.
+struct Corner {
+  std::uint64_t key;
+  int out, in;
+};
+
 class Sweep {
  public:
   explicit Sweep(const Rings& rings, const std::vector<IPoint>& queries = {}) : status_(Below{&segs_}, &pool_) {
     std::size_t n = 0;
     for (const IRing* r : rings) n += r->size();
     segs_.reserve(n);
-    events_.reserve(2 * n + queries.size());
-    for (std::size_t i = 0; i < queries.size(); ++i) events_.push_back({queries[i], static_cast<int>(i), 3});
+    // The vertices are sorted, not the events: half as many records, and the
+    // few events at one point are put in order there.
+    std::vector<Corner> corners;
+    corners.reserve(n);
     for (std::size_t k = 0; k < rings.size(); ++k) {
       const IRing& r = *rings[k];
       const int m = static_cast<int>(r.size());
@@ -124,15 +133,34 @@ class Sweep {
         s.ring_size = m;
         const int id = static_cast<int>(segs_.size());
         segs_.push_back(s);
-        if (s.lo == s.hi) {
-          events_.push_back({s.lo, id, 2});
-        } else {
-          events_.push_back({s.lo, id, 1});
-          events_.push_back({s.hi, id, 0});
-        }
+        corners.push_back({Event(s.a, 0, 0).key, id, i == 0 ? id + m - 1 : id - 1});
       }
     }
-    std::sort(events_.begin(), events_.end());
+    std::sort(corners.begin(), corners.end(), [](const Corner& x, const Corner& y) { return x.key < y.key; });
+    events_.reserve(2 * n + queries.size());
+    for (std::size_t c = 0; c < corners.size();) {
+      const std::size_t group = events_.size();
+      const IPoint p = segs_[static_cast<std::size_t>(corners[c].out)].a;
+      for (const std::uint64_t key = corners[c].key; c < corners.size() && corners[c].key == key; ++c) {
+        const Seg& out = segs_[static_cast<std::size_t>(corners[c].out)];
+        const Seg& in = segs_[static_cast<std::size_t>(corners[c].in)];
+        // A zero-length edge is one event, at its first vertex.
+        events_.push_back({p, corners[c].out, out.lo == out.hi ? 2 : out.forward ? 1 : 0});
+        if (!(in.lo == in.hi)) events_.push_back({p, corners[c].in, in.forward ? 0 : 1});
+      }
+      if (events_.size() - group > 2) std::sort(events_.begin() + static_cast<std::ptrdiff_t>(group), events_.end());
+      else if (events_.size() - group == 2 && events_.back() < events_[group]) std::swap(events_.back(), events_[group]);
+    }
+    if (!queries.empty()) {
+      std::vector<Event> asked;
+      asked.reserve(queries.size());
+      for (std::size_t i = 0; i < queries.size(); ++i) asked.push_back({queries[i], static_cast<int>(i), 3});
+      if (!std::is_sorted(asked.begin(), asked.end())) std::sort(asked.begin(), asked.end());
+      std::vector<Event> all;
+      all.reserve(events_.size() + asked.size());
+      std::merge(asked.begin(), asked.end(), events_.begin(), events_.end(), std::back_inserter(all));
+      events_ = std::move(all);
+    }
     where_.resize(segs_.size(), status_.end());
   }
 
@@ -383,8 +411,13 @@ Contacts contacts(const Rings& rings) {
   return out;
 }
 
-bool is_simple_and_nested(const IPolygon& p) {
-  const Rings rings = rings_of(p);
+namespace {
+
+// The checks of is_simple_and_nested() in the polygon's own frame: every
+// ring has three vertices and nonzero area, no edge has zero length, no two
+// edges meet, no vertex lies within a step of the edges just below and above
+// it, and every hole lies inside the outer ring and outside every other hole.
+bool simple_and_nested_in_frame(const Rings& rings) {
   std::vector<bool> ccw(rings.size());
   // Each hole's first vertex in sweep order, where both its edges start, as
   // the ids of those two edges (ids count the edges ring by ring).
@@ -430,8 +463,18 @@ bool is_simple_and_nested(const IPolygon& p) {
         return true;
       },
       [](int, int) {}, [&](int, int) { return simple = false; });
-  if (!simple) return false;
+  return simple;
+}
+
+}  // namespace
+
+bool is_nested(const IPolygon& p) { return simple_and_nested_in_frame(rings_of(p)); }
+
+bool is_simple_and_nested(const IPolygon& p) {
+  const Rings rings = rings_of(p);
+  if (!simple_and_nested_in_frame(rings)) return false;
   // The clearance in the other frame (no edges meet, so only that is left).
+  bool simple = true;
   const std::vector<IRing> other = swapped(rings);
   Sweep(pointers(other))
       .run(

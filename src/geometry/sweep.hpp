@@ -47,6 +47,10 @@ Contacts contacts(const Rings& rings);
 // to orientation, collinear vertices and vertex order. Stops at the first fault.
 bool is_simple_and_nested(const IPolygon& p);
 
+// The same for a polygon of which contacts() found nothing: then only the
+// nesting is left to test, in one sweep instead of two.
+bool is_nested(const IPolygon& p);
+
 // Where a point lies among rings that do not cross: on an edge, or in the
 // face just above the edge directly below it, that is, inside `ring` (its
 // interior lies above that edge) or just outside it. ring = -1: no edge lies
