@@ -4,7 +4,12 @@ Every shape runs in a fresh process for every program, RUNS times; the
 programs take turns shape by shape, and their order rotates, so that a change
 of machine load hits them alike. Per shape, the median over the runs is kept.
 Prints a Markdown table per class: median and max of the decomposition time
-and of the whole process (wall clock), for each program, and the ratios.
+and of the whole process (wall clock, CPU), for each program, and the ratios.
+alphadecomp's decomposition time is its timing_ms.total, which includes the
+load stages (read, trace, normalize, mec) that ACD2D's driver runs outside its
+timed part; the decomposition table therefore also has alphadecomp's pipeline
+stages alone (total minus those), which compare like for like with ACD2D's
+addPolygon + decomposeAll.
 """
 import json
 import os
@@ -33,17 +38,25 @@ def run(argv, out_path):
     return wall, (usage.ru_utime + usage.ru_stime) * 1e3, text
 
 
+LOAD_STAGES = ("read", "trace", "normalize", "mec")
+
+
 def alphadecomp_run(cli, path, out):
+    """(wall, CPU, timing_ms.total, components, total minus the load stages)."""
     wall, cpu, _ = run([cli, "decompose", path, "-o", out], out)
     with open(out) as f:
         report = json.load(f)
-    return wall, cpu, report["timing_ms"]["total"], len(report["components"])
+    timing = report["timing_ms"]
+    pipeline = timing["total"] - sum(timing.get(k, 0.0) for k in LOAD_STAGES)
+    return wall, cpu, timing["total"], len(report["components"]), pipeline
 
 
 def acd2d_run(driver, path, diameter, out):
+    """The same fields; its decomposition is only addPolygon + decomposeAll."""
     wall, cpu, text = run([driver, path, repr(diameter), out], out)
     fields = dict(kv.split("=") for kv in text.split())
-    return wall, cpu, float(fields["decompose_ms"]), int(fields["components"])
+    decompose = float(fields["decompose_ms"])
+    return wall, cpu, decompose, int(fields["components"]), decompose
 
 
 def main():
@@ -86,25 +99,35 @@ def main():
           f"{cpu_model()}; load average {load_before[0]:.1f} before, "
           f"{load_after[0]:.1f} after; {runs} runs per shape and program, "
           f"per-shape medians.\n")
-    for title, field in (("decomposition (ms)", 2), ("whole process, wall clock (ms)", 0),
+    for title, field in (("decomposition (ms; alphadecomp: timing_ms.total, which includes "
+                          "read, normalize and mec, and its pipeline stages alone; ACD2D: "
+                          "addPolygon + decomposeAll)", 2),
+                         ("whole process, wall clock (ms)", 0),
                          ("whole process, CPU (ms)", 1)):
         print(f"**{title}**\n")
-        head = ["class", "shapes"]
-        for n in names:
-            head += [f"{n} median", f"{n} max"]
+        # In the decomposition table each alphadecomp has two columns
+        # (fields 2 and 4): its total, then its pipeline stages alone.
+        columns = [("ACD2D", field, "ACD2D")]
         for n in names[1:]:
-            head += [f"{n} / ACD2D, median of per-shape ratios"]
+            columns.append((n, field, f"{n} total" if field == 2 else n))
+            if field == 2:
+                columns.append((n, 4, f"{n} pipeline stages"))
+        head = ["class", "shapes"]
+        for _, _, label in columns:
+            head += [f"{label} median", f"{label} max"]
+        for _, _, label in columns[1:]:
+            head += [f"{label} / ACD2D, median of per-shape ratios"]
         print("| " + " | ".join(head) + " |")
         print("|" + "---|" * len(head))
         for c in classes + ["all"]:
             group = [os.path.join(data, f) for f in files
                      if c == "all" or f.rsplit("-", 1)[0] == c]
             row = [c, str(len(group))]
-            for n in names:
-                v = [med(n, p, field) for p in group]
+            for n, f, _ in columns:
+                v = [med(n, p, f) for p in group]
                 row += [f"{statistics.median(v):.2f}", f"{max(v):.2f}"]
-            for n in names[1:]:
-                ratios = [med(n, p, field) / med("ACD2D", p, field) for p in group]
+            for n, f, _ in columns[1:]:
+                ratios = [med(n, p, f) / med("ACD2D", p, 2) for p in group]
                 row.append(f"**{statistics.median(ratios):.2f}×**")
             print("| " + " | ".join(row) + " |")
         if field != 2:

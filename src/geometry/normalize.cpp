@@ -131,16 +131,33 @@ bool into_interior(const IPoint& p, const IPoint& v, const IPoint& n, i64 dx, i6
 }
 
 // Exact point location on the grid for the points a round of nudges may move
-// to, all found in one sweep over the polygon before the round. The polygon
-// is one piece whose rings only touch: a point directly above an edge of the
-// outer ring with its interior above lies in P, one directly above a hole's
-// edge lies in that hole or, outside it, in P.
+// to, found in a sweep over the polygon as it was before the round, and more
+// of them in a second. The polygon is one piece whose rings only touch: a
+// point directly above an edge of the outer ring with its interior above lies
+// in P, one directly above a hole's edge lies in that hole or, outside it, in P.
 class Locations {
  public:
-  Locations(const IPolygon& p, std::vector<IPoint> points) : points_(std::move(points)) {
-    std::sort(points_.begin(), points_.end(), exact::lex_less);
-    points_.erase(std::unique(points_.begin(), points_.end()), points_.end());
-    if (!points_.empty()) found_ = sweep::locate(sweep::rings_of(p), points_);
+  explicit Locations(const IPolygon& p) : p_(p) {}
+  // Locates those of `more` not located yet.
+  void add(std::vector<IPoint> more) {
+    std::sort(more.begin(), more.end(), exact::lex_less);
+    more.erase(std::unique(more.begin(), more.end()), more.end());
+    more.erase(std::remove_if(more.begin(), more.end(),
+                              [&](const IPoint& q) { return std::binary_search(points_.begin(), points_.end(), q, exact::lex_less); }),
+               more.end());
+    if (more.empty()) return;
+    std::vector<sweep::Location> found = sweep::locate(sweep::rings_of(p_), more);
+    std::vector<IPoint> points;
+    std::vector<sweep::Location> all;
+    points.reserve(points_.size() + more.size());
+    all.reserve(points.capacity());
+    for (std::size_t i = 0, j = 0; i < points_.size() || j < more.size();) {
+      const bool old = j == more.size() || (i < points_.size() && exact::lex_less(points_[i], more[j]));
+      points.push_back(old ? points_[i] : more[j]);
+      all.push_back(old ? found_[i++] : found[j++]);
+    }
+    points_ = std::move(points);
+    found_ = std::move(all);
   }
   // +1 strictly inside P, 0 on its boundary, -1 outside.
   int in_polygon(const IPoint& q) const {
@@ -163,6 +180,7 @@ class Locations {
     if (it == points_.end() || !(*it == q)) throw GeometryError("internal: a nudge target was not located");
     return found_[static_cast<std::size_t>(it - points_.begin())];
   }
+  const IPolygon& p_;
   std::vector<IPoint> points_;
   std::vector<sweep::Location> found_;
 };
@@ -203,18 +221,14 @@ class Nudge {
     my_ /= m;
   }
 
-  // The points step_inside() looks at, and those target() may look at
-  // besides, to be located beforehand.
-  void neighbours(std::vector<IPoint>& out) const {
-    for (i64 dx = -1; dx <= 1; ++dx)
-      for (i64 dy = -1; dy <= 1; ++dy)
-        if (dx != 0 || dy != 0) out.push_back({v_.x + dx, v_.y + dy});
-  }
+  // The points step_inside() looks up, and those target() may look up
+  // besides, to be located beforehand: only steps into the angle tried
+  // are looked up (see qualifies()).
+  void neighbours(std::vector<IPoint>& out) const { lookups(true, false, out); }
   void candidates(std::vector<IPoint>& out) const {
-    neighbours(out);
-    for (const double side : {1.0, -1.0})
-      for (double len = 2; len <= std::min(kMaxSteps, shortest_ / 4); len *= 2)
-        out.push_back({v_.x + std::llround(side * mx_ * len), v_.y + std::llround(side * my_ * len)});
+    lookups(true, true, out);
+    lookups(false, false, out);
+    lookups(false, true, out);
   }
 
   // The neighbour target() tries first, or v itself when none qualifies.
@@ -233,6 +247,23 @@ class Nudge {
   }
 
  private:
+  // The points qualifies() looks up for the eight neighbours or the steps
+  // along the bisector into P's interior angle (into_p) or the exterior angle.
+  void lookups(bool into_p, bool bisector, std::vector<IPoint>& out) const {
+    auto add = [&](i64 dx, i64 dy) {
+      if ((dx != 0 || dy != 0) && (into_p ? into_interior(p_, v_, q_, dx, dy) : into_interior(q_, v_, p_, dx, dy)))
+        out.push_back({v_.x + dx, v_.y + dy});
+    };
+    if (!bisector) {
+      for (i64 dx = -1; dx <= 1; ++dx)
+        for (i64 dy = -1; dy <= 1; ++dy) add(dx, dy);
+      return;
+    }
+    const double side = into_p ? 1 : -1;
+    for (double len = 2; len <= std::min(kMaxSteps, shortest_ / 4); len *= 2)
+      add(std::llround(side * mx_ * len), std::llround(side * my_ * len));
+  }
+
   // A step strictly into P's interior angle that lands strictly inside P; or
   // strictly into the exterior angle, landing strictly outside P on v's side.
   bool qualifies(i64 dx, i64 dy, bool into_p) const {
@@ -454,7 +485,8 @@ void separate_touching(IPolygon& p, const sweep::Contacts& first, sweep::Contact
         touched.emplace_back(std::pair{from.boundary, (from.index + 1) % n}, segment(to));
       }
     }
-    std::stable_sort(touched.begin(), touched.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    // (Only which edges a vertex touches matters, not their order.)
+    std::sort(touched.begin(), touched.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     std::vector<std::pair<int, int>> near_vertex(touched.size());
     std::vector<Segment> near(touched.size());
     for (std::size_t j = 0; j < touched.size(); ++j) std::tie(near_vertex[j], near[j]) = touched[j];
@@ -477,16 +509,15 @@ void separate_touching(IPolygon& p, const sweep::Contacts& first, sweep::Contact
     // Most vertices step to a neighbour inside P: their neighbours are
     // located first, and the further points only for the others.
     std::vector<IPoint> steps(nudges.size());
-    {
-      const Locations near_points(before, std::move(candidates));
-      candidates.clear();
-      for (std::size_t j = 0; j < nudges.size(); ++j) {
-        steps[j] = nudges[j].second.step_inside(near_points);
-        if (steps[j] == ring_of(before, nudges[j].first.first)[static_cast<std::size_t>(nudges[j].first.second)])
-          nudges[j].second.candidates(candidates);
-      }
+    Locations where(before);
+    where.add(std::move(candidates));
+    candidates.clear();
+    for (std::size_t j = 0; j < nudges.size(); ++j) {
+      steps[j] = nudges[j].second.step_inside(where);
+      if (steps[j] == ring_of(before, nudges[j].first.first)[static_cast<std::size_t>(nudges[j].first.second)])
+        nudges[j].second.candidates(candidates);
     }
-    const Locations where(before, std::move(candidates));
+    where.add(std::move(candidates));
     // A vertex no step can free stays where it is: the others still move, so
     // that closing with squares (see open_contacts) is left only the
     // contacts nudging cannot open.
@@ -651,9 +682,10 @@ IPolygon close_contacts(const IPolygon& p, const sweep::Contacts& contacts, i64 
 // Moving a vertex of a contact can leave a hole on the wrong side of the outer
 // ring where the two share a run of collinear edges (fuzzing found one: a
 // sliver hole left outside, so P's area was wrong). Every hole must stay
-// inside the outer ring. p has no contacts left.
-void require_nested(const IPolygon& p) {
-  if (!sweep::is_nested(p))
+// inside the outer ring. p has no contacts left, and `contacts` are
+// sweep::contacts() of p, which test the nesting as well.
+void require_nested(const IPolygon& p, const sweep::Contacts& contacts) {
+  if (!contacts.nested)
     throw GeometryError("a hole left the outer ring while separating contacts", p.holes.empty() ? 0 : 1, 0);
 }
 
@@ -694,7 +726,7 @@ IPolygon open_contacts(const Grid& g, IPolygon ip) {
     try {
       separate_touching(opened, contacts, left);
       nested = false;
-      require_nested(opened);
+      require_nested(opened, left);
       return opened;
     } catch (const GeometryError& e) {
       if (half > 256) throw unseparable(g, opened, e);

@@ -11,7 +11,10 @@
 #include <algorithm>
 #include <cstdint>
 #include <iterator>
+#include <cstddef>
+#include <memory>
 #include <memory_resource>
+#include <new>
 #include <set>
 #include <type_traits>
 
@@ -100,6 +103,46 @@ struct Event {
   // 0 the edge ends here, 1 it starts here, 2 it has zero length, 3 a query point
   [[nodiscard]] int kind() const { return static_cast<int>(((order >> 32) + 3) % 4); }
   bool operator<(const Event& o) const { return key < o.key || (key == o.key && order < o.order); }
+};
+
+// The status's nodes, all of one size: a free list over blocks that grow,
+// a few instructions per node where the general pool takes a hundred.
+class Nodes : public std::pmr::memory_resource {
+ private:
+  void* do_allocate(std::size_t bytes, std::size_t align) override {
+    if (bytes > kNode || align > alignof(std::max_align_t)) return upstream()->allocate(bytes, align);
+    if (free_ != nullptr) {
+      Free* f = free_;
+      free_ = f->next;
+      return f;
+    }
+    if (left_ == 0) {
+      blocks_.emplace_back(new Slot[kBlock]);
+      next_ = blocks_.back().get();
+      left_ = kBlock;
+    }
+    --left_;
+    return next_++;
+  }
+  void do_deallocate(void* p, std::size_t bytes, std::size_t align) override {
+    if (bytes > kNode || align > alignof(std::max_align_t)) return upstream()->deallocate(p, bytes, align);
+    free_ = new (p) Free{free_};
+  }
+  bool do_is_equal(const std::pmr::memory_resource& o) const noexcept override { return this == &o; }
+  static std::pmr::memory_resource* upstream() { return std::pmr::new_delete_resource(); }
+
+  static constexpr std::size_t kNode = 48;  // a std::set<int> node is 40 bytes
+  static constexpr std::size_t kBlock = 1024;
+  struct alignas(std::max_align_t) Slot {
+    unsigned char bytes[kNode];
+  };
+  struct Free {
+    Free* next;
+  };
+  std::vector<std::unique_ptr<Slot[]>> blocks_;
+  Slot* next_ = nullptr;
+  std::size_t left_ = 0;
+  Free* free_ = nullptr;
 };
 
 // A vertex: the edge that starts there in ring order and the one before it.
@@ -271,7 +314,7 @@ class Sweep {
   std::vector<Seg> segs_;
   std::vector<Event> events_;
   // Every edge comes in and goes out of the status once: its nodes are pooled.
-  std::pmr::unsynchronized_pool_resource pool_;
+  Nodes pool_;
   Status status_;
   std::vector<Status::const_iterator> where_;
 };
@@ -372,6 +415,65 @@ std::vector<std::pair<EdgeRef, EdgeRef>> close_pairs(const Rings& rings, std::si
   return out;
 }
 
+namespace {
+
+// The nesting test of is_simple_and_nested(), run alongside a sweep: each
+// hole's first vertex in sweep order, where both its edges start, must lie
+// inside the outer ring and outside every other hole.
+class Nesting {
+ public:
+  explicit Nesting(const Rings& rings) : ccw_(rings.size()) {
+    int base = 0;  // edge ids count the edges ring by ring
+    for (std::size_t k = 0; k < rings.size(); ++k) {
+      const IRing& r = *rings[k];
+      const int m = static_cast<int>(r.size());
+      if (m < 3) valid_ = false;
+      if (m == 0) continue;
+      const auto a = exact::twice_area(r);
+      if (a == 0) valid_ = false;
+      ccw_[k] = a > 0;
+      const int i = static_cast<int>(std::min_element(r.begin(), r.end(), lex_less) - r.begin());
+      if (k > 0) starts_.push_back({r[static_cast<std::size_t>(i)], base + i, base + (i + m - 1) % m});
+      base += m;
+    }
+    std::sort(starts_.begin(), starts_.end(), [](const Start& x, const Start& y) {
+      return lex_less(x.at, y.at) || (x.at == y.at && x.from < y.from);
+    });
+  }
+  // Every ring has three vertices and nonzero area.
+  [[nodiscard]] bool valid() const { return valid_; }
+  [[nodiscard]] static bool no_zero_length(const Sweep& sweep) {
+    return std::none_of(sweep.segs().begin(), sweep.segs().end(), [](const Seg& s) { return s.lo == s.hi; });
+  }
+  // Once the edges starting at `at` are in the status: false when a hole
+  // starting there is not inside the outer ring and outside every other
+  // hole, that is, not directly above an edge of the outer ring with its
+  // interior above, or of another hole with that hole's interior below.
+  bool check(const Sweep& sweep, const IPoint& at) {
+    for (; next_ < starts_.size() && !lex_less(at, starts_[next_].at); ++next_) {
+      const int below = sweep.below(starts_[next_].from, starts_[next_].into);
+      if (below < 0) return nested_ = false;
+      const Seg& s = sweep.segs()[static_cast<std::size_t>(below)];
+      const bool interior_above = s.forward == ccw_[static_cast<std::size_t>(s.ring)];
+      if ((s.ring == 0) != interior_above) return nested_ = false;
+    }
+    return nested_;
+  }
+
+ private:
+  struct Start {
+    IPoint at;
+    int from, into;
+  };
+  std::vector<bool> ccw_;
+  std::vector<Start> starts_;
+  std::size_t next_ = 0;
+  bool valid_ = true;
+  bool nested_ = true;
+};
+
+}  // namespace
+
 Contacts contacts(const Rings& rings) {
   using Pair = std::pair<EdgeRef, EdgeRef>;
   auto less = [](const Pair& x, const Pair& y) {
@@ -385,9 +487,11 @@ Contacts contacts(const Rings& rings) {
   Contacts out;
   const std::vector<IRing> other = swapped(rings);
   bool first = true;
+  Nesting nesting(rings);
   for (const Rings& frame : {rings, pointers(other)}) {
     Sweep sweep(frame);
     const auto& segs = sweep.segs();
+    if (first) out.nested = nesting.valid() && Nesting::no_zero_length(sweep);
     auto pair_of = [&](int u, int v) {
       EdgeRef r1 = ref(segs[static_cast<std::size_t>(u)]), r2 = ref(segs[static_cast<std::size_t>(v)]);
       if (ref_less(r2, r1)) std::swap(r1, r2);
@@ -399,7 +503,11 @@ Contacts contacts(const Rings& rings) {
           if (first) out.meeting.push_back(pair_of(u, v));
           return true;
         },
-        [](const IPoint&) { return true; }, [](int, int) {},
+        [&](const IPoint& at) {
+          if (first && out.nested) out.nested = nesting.check(sweep, at);
+          return true;
+        },
+        [](int, int) {},
         [&](int u, int v) {
           out.close.push_back(pair_of(u, v));
           return true;
@@ -413,66 +521,44 @@ Contacts contacts(const Rings& rings) {
 
 namespace {
 
+// Whether every edge is horizontal or vertical (a tracing along pixel
+// edges): then no vertex lies within a step of an edge without touching it,
+// for its distance from one is a whole number of steps.
+bool axis_parallel(const Rings& rings) {
+  for (const IRing* r : rings)
+    for (std::size_t i = 0, n = r->size(); i < n; ++i) {
+      const IPoint& a = (*r)[i];
+      const IPoint& b = (*r)[i + 1 == n ? 0 : i + 1];
+      if (a.x != b.x && a.y != b.y) return false;
+    }
+  return true;
+}
+
 // The checks of is_simple_and_nested() in the polygon's own frame: every
 // ring has three vertices and nonzero area, no edge has zero length, no two
 // edges meet, no vertex lies within a step of the edges just below and above
-// it, and every hole lies inside the outer ring and outside every other hole.
-bool simple_and_nested_in_frame(const Rings& rings) {
-  std::vector<bool> ccw(rings.size());
-  // Each hole's first vertex in sweep order, where both its edges start, as
-  // the ids of those two edges (ids count the edges ring by ring).
-  struct Start {
-    IPoint at;
-    int from, into;
-  };
-  std::vector<Start> starts;
-  int base = 0;
-  for (std::size_t k = 0; k < rings.size(); ++k) {
-    const IRing& r = *rings[k];
-    const int m = static_cast<int>(r.size());
-    if (m < 3) return false;
-    const auto a = exact::twice_area(r);
-    if (a == 0) return false;
-    ccw[k] = a > 0;
-    const int i = static_cast<int>(std::min_element(r.begin(), r.end(), lex_less) - r.begin());
-    if (k > 0) starts.push_back({r[static_cast<std::size_t>(i)], base + i, base + (i + m - 1) % m});
-    base += m;
-  }
-  std::sort(starts.begin(), starts.end(), [](const Start& x, const Start& y) {
-    return lex_less(x.at, y.at) || (x.at == y.at && x.from < y.from);
-  });
+// it (with `clearance`), and every hole lies inside the outer ring and
+// outside every other hole.
+bool simple_and_nested_in_frame(const Rings& rings, bool clearance) {
+  Nesting nesting(rings);
+  if (!nesting.valid()) return false;
   Sweep sweep(rings);
-  const auto& segs = sweep.segs();
-  for (const Seg& s : segs)
-    if (s.lo == s.hi) return false;
+  if (!nesting.no_zero_length(sweep)) return false;
   bool simple = true;
-  std::size_t next = 0;
-  sweep.run(
-      false, [&](int, int) { return simple = false; },
-      [&](const IPoint& at) {
-        for (; next < starts.size() && !lex_less(at, starts[next].at); ++next) {
-          // Inside the outer ring and outside every other hole: directly
-          // above an edge of the outer ring with its interior above, or of
-          // another hole with that hole's interior below.
-          const int below = sweep.below(starts[next].from, starts[next].into);
-          if (below < 0) return simple = false;
-          const Seg& s = segs[static_cast<std::size_t>(below)];
-          const bool interior_above = s.forward == ccw[static_cast<std::size_t>(s.ring)];
-          if ((s.ring == 0) != interior_above) return simple = false;
-        }
-        return true;
-      },
-      [](int, int) {}, [&](int, int) { return simple = false; });
+  auto nested = [&](const IPoint& at) { return simple = nesting.check(sweep, at); };
+  auto fault = [&](int, int) { return simple = false; };
+  if (clearance) sweep.run(false, fault, nested, [](int, int) {}, fault);
+  else sweep.run(false, fault, nested, [](int, int) {});
   return simple;
 }
 
 }  // namespace
 
-bool is_nested(const IPolygon& p) { return simple_and_nested_in_frame(rings_of(p)); }
-
 bool is_simple_and_nested(const IPolygon& p) {
   const Rings rings = rings_of(p);
-  if (!simple_and_nested_in_frame(rings)) return false;
+  const bool axis = axis_parallel(rings);
+  if (!simple_and_nested_in_frame(rings, !axis)) return false;
+  if (axis) return true;
   // The clearance in the other frame (no edges meet, so only that is left).
   bool simple = true;
   const std::vector<IRing> other = swapped(rings);

@@ -35,9 +35,12 @@ std::vector<std::pair<EdgeRef, EdgeRef>> meeting_edges(const Rings& rings, std::
 std::vector<std::pair<EdgeRef, EdgeRef>> close_pairs(const Rings& rings, std::size_t max_report);
 
 // Both at once, in two sweeps instead of three: meeting_edges and
-// close_pairs with every pair reported.
+// close_pairs with every pair reported. When both are empty, `nested` is
+// is_simple_and_nested() of the rings (taken as a polygon, the outer ring
+// first), found in the same sweeps.
 struct Contacts {
   std::vector<std::pair<EdgeRef, EdgeRef>> meeting, close;
+  bool nested = false;
 };
 Contacts contacts(const Rings& rings);
 
@@ -46,10 +49,6 @@ Contacts contacts(const Rings& rings);
 // every other hole: the polygon is already what normalisation makes of it, up
 // to orientation, collinear vertices and vertex order. Stops at the first fault.
 bool is_simple_and_nested(const IPolygon& p);
-
-// The same for a polygon of which contacts() found nothing: then only the
-// nesting is left to test, in one sweep instead of two.
-bool is_nested(const IPolygon& p);
 
 // Where a point lies among rings that do not cross: on an edge, or in the
 // face just above the edge directly below it, that is, inside `ring` (its
