@@ -127,7 +127,7 @@ def main():
                 v = [med(n, p, f) for p in group]
                 row += [f"{statistics.median(v):.2f}", f"{max(v):.2f}"]
             for n, f, _ in columns[1:]:
-                ratios = [med(n, p, f) / med("ACD2D", p, 2) for p in group]
+                ratios = [med(n, p, f) / med("ACD2D", p, field) for p in group]
                 row.append(f"**{statistics.median(ratios):.2f}×**")
             print("| " + " | ".join(row) + " |")
         if field != 2:

@@ -137,7 +137,8 @@ bool into_interior(const IPoint& p, const IPoint& v, const IPoint& n, i64 dx, i6
 // in P, one directly above a hole's edge lies in that hole or, outside it, in P.
 class Locations {
  public:
-  explicit Locations(const IPolygon& p) : p_(p) {}
+  // `uncrossed`: no two edges of p cross (see sweep::locate).
+  Locations(const IPolygon& p, bool uncrossed) : p_(p), uncrossed_(uncrossed) {}
   // Locates those of `more` not located yet.
   void add(std::vector<IPoint> more) {
     std::sort(more.begin(), more.end(), exact::lex_less);
@@ -146,7 +147,7 @@ class Locations {
                               [&](const IPoint& q) { return std::binary_search(points_.begin(), points_.end(), q, exact::lex_less); }),
                more.end());
     if (more.empty()) return;
-    std::vector<sweep::Location> found = sweep::locate(sweep::rings_of(p_), more);
+    std::vector<sweep::Location> found = sweep::locate(sweep::rings_of(p_), more, uncrossed_);
     std::vector<IPoint> points;
     std::vector<sweep::Location> all;
     points.reserve(points_.size() + more.size());
@@ -181,11 +182,14 @@ class Locations {
     return found_[static_cast<std::size_t>(it - points_.begin())];
   }
   const IPolygon& p_;
+  bool uncrossed_;
   std::vector<IPoint> points_;
   std::vector<sweep::Location> found_;
 };
 
 using Segment = std::pair<IPoint, IPoint>;
+// An edge that a vertex (boundary, index) of a contact touches.
+using Touch = std::pair<std::pair<int, int>, Segment>;
 
 // Where a vertex of a touching contact may move: a grid point next to it that
 // lies strictly inside P (into P's interior angle there), or failing that one
@@ -196,7 +200,7 @@ using Segment = std::pair<IPoint, IPoint>;
 class Nudge {
  public:
   // `near` holds the edges of the contact: the new edges must not meet them.
-  Nudge(int boundary, const IRing& r, std::size_t i, std::span<const Segment> near)
+  Nudge(int boundary, const IRing& r, std::size_t i, std::span<const Touch> near)
       : own_(boundary), near_(near) {
     const std::size_t n = r.size();
     p_ = r[(i + n - 1) % n];
@@ -284,9 +288,9 @@ class Nudge {
     };
     // Nor may the vertex stay within a step of them (a step along a
     // nearly parallel edge keeps a gap too thin to resolve).
-    return std::none_of(near_.begin(), near_.end(), [&](const auto& e) {
-      return worse(p_, e.first, e.second) || worse(q_, e.first, e.second) ||
-             exact::within_a_step(e.first, e.second, to);
+    return std::none_of(near_.begin(), near_.end(), [&](const Touch& t) {
+      const auto& [c, d] = t.second;
+      return worse(p_, c, d) || worse(q_, c, d) || exact::within_a_step(c, d, to);
     });
   }
 
@@ -333,7 +337,7 @@ class Nudge {
 
   static constexpr double kMaxSteps = 4096;
   int own_;  // the vertex's boundary
-  std::span<const Segment> near_;
+  std::span<const Touch> near_;
   mutable const Locations* where_ = nullptr;
   IPoint p_, v_, q_;
   double mx_ = 0, my_ = 0, shortest_ = 0;
@@ -472,7 +476,7 @@ void separate_touching(IPolygon& p, const sweep::Contacts& first, sweep::Contact
     const IPolygon before = p;
     // The edges each vertex of a contact touches: its moved edges must stay
     // off them. By vertex (boundary, index), in one sorted array.
-    std::vector<std::pair<std::pair<int, int>, Segment>> touched;
+    std::vector<Touch> touched;
     touched.reserve(4 * pairs.size());
     auto segment = [&](const EdgeRef& e) {
       const IRing& r = ring_of(before, e.boundary);
@@ -487,12 +491,11 @@ void separate_touching(IPolygon& p, const sweep::Contacts& first, sweep::Contact
     }
     // (Only which edges a vertex touches matters, not their order.)
     std::sort(touched.begin(), touched.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    std::vector<std::pair<int, int>> near_vertex(touched.size());
-    std::vector<Segment> near(touched.size());
-    for (std::size_t j = 0; j < touched.size(); ++j) std::tie(near_vertex[j], near[j]) = touched[j];
     auto near_of = [&](int k, int i) {
-      const auto [lo, hi] = std::equal_range(near_vertex.begin(), near_vertex.end(), std::pair{k, i});
-      return std::span<const Segment>(near.data() + (lo - near_vertex.begin()), static_cast<std::size_t>(hi - lo));
+      const auto lo = std::partition_point(touched.begin(), touched.end(),
+                                           [&](const Touch& t) { return t.first < std::pair{k, i}; });
+      const auto hi = std::partition_point(lo, touched.end(), [&](const Touch& t) { return t.first == std::pair{k, i}; });
+      return std::span<const Touch>(touched.data() + (lo - touched.begin()), static_cast<std::size_t>(hi - lo));
     };
     // Where several vertices coincide, only the last moves in this round:
     // moving two of them at once can make their edges cross.
@@ -509,7 +512,15 @@ void separate_touching(IPolygon& p, const sweep::Contacts& first, sweep::Contact
     // Most vertices step to a neighbour inside P: their neighbours are
     // located first, and the further points only for the others.
     std::vector<IPoint> steps(nudges.size());
-    Locations where(before);
+    // No pair of the round's contacts crosses: then no edges cross at all.
+    const sweep::Rings before_rings = sweep::rings_of(before);
+    const bool uncrossed = std::none_of(last.meeting.begin(), last.meeting.end(), [&](const auto& m) {
+      const sweep::Rings& rings = before_rings;
+      const auto [a, b] = edge_of(rings, m.first);
+      const auto [c, d] = edge_of(rings, m.second);
+      return exact::segments_cross(a, b, c, d);
+    });
+    Locations where(before, uncrossed);
     where.add(std::move(candidates));
     candidates.clear();
     for (std::size_t j = 0; j < nudges.size(); ++j) {

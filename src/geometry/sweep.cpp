@@ -105,6 +105,31 @@ struct Event {
   bool operator<(const Event& o) const { return key < o.key || (key == o.key && order < o.order); }
 };
 
+// The edges of the rings, ring by ring: an edge's id is its place here.
+std::vector<Seg> segments(const Rings& rings) {
+  std::size_t n = 0;
+  for (const IRing* r : rings) n += r->size();
+  std::vector<Seg> segs;
+  segs.reserve(n);
+  for (std::size_t k = 0; k < rings.size(); ++k) {
+    const IRing& r = *rings[k];
+    const int m = static_cast<int>(r.size());
+    for (int i = 0; i < m; ++i) {
+      Seg s;
+      s.a = r[static_cast<std::size_t>(i)];
+      s.b = r[static_cast<std::size_t>(i + 1 == m ? 0 : i + 1)];
+      s.forward = !lex_less(s.b, s.a);
+      s.lo = s.forward ? s.a : s.b;
+      s.hi = s.forward ? s.b : s.a;
+      s.ring = static_cast<int>(k);
+      s.index = i;
+      s.ring_size = m;
+      segs.push_back(s);
+    }
+  }
+  return segs;
+}
+
 // The status's nodes, all of one size: a free list over blocks that grow,
 // a few instructions per node where the general pool takes a hundred.
 class Nodes : public std::pmr::memory_resource {
@@ -153,31 +178,17 @@ struct Corner {
 
 class Sweep {
  public:
-  explicit Sweep(const Rings& rings, const std::vector<IPoint>& queries = {}) : status_(Below{&segs_}, &pool_) {
-    std::size_t n = 0;
-    for (const IRing* r : rings) n += r->size();
-    segs_.reserve(n);
+  explicit Sweep(const Rings& rings, const std::vector<IPoint>& queries = {})
+      : segs_(segments(rings)), status_(Below{&segs_}, &pool_) {
+    const std::size_t n = segs_.size();
     // The vertices are sorted, not the events: half as many records, and the
     // few events at one point are put in order there.
     std::vector<Corner> corners;
     corners.reserve(n);
-    for (std::size_t k = 0; k < rings.size(); ++k) {
-      const IRing& r = *rings[k];
-      const int m = static_cast<int>(r.size());
-      for (int i = 0; i < m; ++i) {
-        Seg s;
-        s.a = r[static_cast<std::size_t>(i)];
-        s.b = r[static_cast<std::size_t>(i + 1 == m ? 0 : i + 1)];
-        s.forward = !lex_less(s.b, s.a);
-        s.lo = s.forward ? s.a : s.b;
-        s.hi = s.forward ? s.b : s.a;
-        s.ring = static_cast<int>(k);
-        s.index = i;
-        s.ring_size = m;
-        const int id = static_cast<int>(segs_.size());
-        segs_.push_back(s);
-        corners.push_back({Event(s.a, 0, 0).key, id, i == 0 ? id + m - 1 : id - 1});
-      }
+    for (std::size_t id = 0; id < n; ++id) {
+      const Seg& s = segs_[id];
+      const int i = static_cast<int>(id);
+      corners.push_back({Event(s.a, 0, 0).key, i, s.index == 0 ? i + s.ring_size - 1 : i - 1});
     }
     std::sort(corners.begin(), corners.end(), [](const Corner& x, const Corner& y) { return x.key < y.key; });
     events_.reserve(2 * n + queries.size());
@@ -569,22 +580,53 @@ bool is_simple_and_nested(const IPolygon& p) {
   return simple;
 }
 
-std::vector<Location> locate(const Rings& rings, const std::vector<IPoint>& queries) {
+std::vector<Location> locate(const Rings& rings, const std::vector<IPoint>& queries, bool uncrossed) {
   std::vector<bool> ccw(rings.size());
   for (std::size_t k = 0; k < rings.size(); ++k) ccw[k] = exact::twice_area(*rings[k]) > 0;
   std::vector<Location> out(queries.size());
+  auto answer = [&](const std::vector<Seg>& segs, int i, int below) {
+    Location& l = out[static_cast<std::size_t>(i)];
+    l.on_boundary = below == -2;
+    if (below < 0) return;
+    const Seg& s = segs[static_cast<std::size_t>(below)];
+    l.ring = s.ring;
+    l.inside = s.forward == ccw[static_cast<std::size_t>(s.ring)];
+  };
+  constexpr std::size_t kFewQueries = 32;  // about what one sweep costs
+  if (uncrossed && queries.size() <= kFewQueries) {
+    // While no edges cross, the status order is the same at every point
+    // where two edges are both active: what the sweep's status holds
+    // directly below a point is, of the edges active there and below it, the
+    // highest in that order, and the point is on the boundary when it is a
+    // vertex or on an active edge.
+    const std::vector<Seg> segs = segments(rings);
+    const Below order{&segs};
+    for (std::size_t i = 0; i < queries.size(); ++i) {
+      const IPoint& q = queries[i];
+      int below = -1;
+      for (std::size_t u = 0; u < segs.size(); ++u) {
+        const Seg& s = segs[u];
+        if (s.lo == q || s.hi == q) {
+          below = -2;
+          break;
+        }
+        if (!lex_less(s.lo, q) || !lex_less(q, s.hi)) continue;
+        const i64 o = orient(s.lo, s.hi, q);
+        if (o == 0) {
+          below = -2;
+          break;
+        }
+        if (o > 0 && (below < 0 || order(below, static_cast<int>(u)))) below = static_cast<int>(u);
+      }
+      answer(segs, static_cast<int>(i), below);
+    }
+    return out;
+  }
   Sweep sweep(rings, queries);
   const auto& segs = sweep.segs();
   sweep.run(
       false, [](int, int) { return true; }, [](const IPoint&) { return true; },
-      [&](int i, int below) {
-        Location& l = out[static_cast<std::size_t>(i)];
-        l.on_boundary = below == -2;
-        if (below < 0) return;
-        const Seg& s = segs[static_cast<std::size_t>(below)];
-        l.ring = s.ring;
-        l.inside = s.forward == ccw[static_cast<std::size_t>(s.ring)];
-      });
+      [&](int i, int below) { answer(segs, i, below); });
   return out;
 }
 

@@ -59,7 +59,11 @@ struct Location {
   int ring = -1;
   bool inside = false;
 };
-// Every query at once, in O((n + q) log n).
-std::vector<Location> locate(const Rings& rings, const std::vector<IPoint>& queries);
+// Every query at once, in O((n + q) log n). With `uncrossed`, the caller's
+// word that no two edges cross at a point interior to both (as when no pair
+// meeting_edges() or contacts() reports crosses: the first crossing in sweep
+// order would be among them), a few points are each tested against every
+// edge instead, in O(q n), with the sweep's answers.
+std::vector<Location> locate(const Rings& rings, const std::vector<IPoint>& queries, bool uncrossed = false);
 
 }  // namespace alphadecomp::sweep
