@@ -47,8 +47,8 @@ bool folds_back(const Seg& e, const Seg& f) {
 
 bool consecutive(const Seg& e, const Seg& f) {
   if (e.ring != f.ring) return false;
-  const int d = (e.index - f.index + e.ring_size) % e.ring_size;
-  return d == 1 || d == e.ring_size - 1;
+  const int d = e.index - f.index;  // without a division: this runs for every pair tested
+  return d == 1 || d == -1 || d == e.ring_size - 1 || d == 1 - e.ring_size;
 }
 
 bool meet(const Seg& e, const Seg& f) {

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cerrno>
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -68,6 +69,23 @@ NumberStatus parse_number(std::string_view text, std::size_t& pos, double& value
   }
   const char* first = text.data() + start;
   const char* last = text.data() + text.size();
+  // Most coordinates of traced outlines are small integers: read exactly, as
+  // from_chars would (below 10^15 every integer is a double), in a few
+  // instructions a digit.
+  {
+    const char* d = first;
+    const bool negative = d < last && *d == '-';
+    if (negative) ++d;
+    std::int64_t n = 0;
+    const char* digits = d;
+    while (d < last && d - digits < 15 && *d >= '0' && *d <= '9') n = n * 10 + (*d++ - '0');
+    const bool more = d < last && ((*d >= '0' && *d <= '9') || *d == '.' || *d == 'e' || *d == 'E');
+    if (d > digits && !more) {
+      value = negative ? -static_cast<double>(n) : static_cast<double>(n);
+      pos = static_cast<std::size_t>(d - text.data());
+      return NumberStatus::Ok;
+    }
+  }
   auto [ptr, ec] = std::from_chars(first, last, value, std::chars_format::general);
   if (ptr == first) return NumberStatus::NotANumber;
   pos = static_cast<std::size_t>(ptr - text.data());
