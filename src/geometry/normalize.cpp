@@ -13,12 +13,14 @@
 #include <numeric>
 #include <optional>
 #include <set>
+#include <span>
 #include <sstream>
 #include <string>
 #include <tuple>
 
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/geometry.hpp"
+#include "cuts/edge_index.hpp"
 #include "geometry/exact.hpp"
 #include "geometry/sweep.hpp"
 
@@ -129,16 +131,34 @@ bool into_interior(const IPoint& p, const IPoint& v, const IPoint& n, i64 dx, i6
 }
 
 // Exact point location on the grid for the points a round of nudges may move
-// to, all found in one sweep over the polygon before the round. The polygon
-// is one piece whose rings only touch: a point directly above an edge of the
-// outer ring with its interior above lies in P, one directly above a hole's
-// edge lies in that hole or, outside it, in P.
+// to, found in a sweep over the polygon as it was before the round, and more
+// of them in a second. The polygon is one piece whose rings only touch: a
+// point directly above an edge of the outer ring with its interior above lies
+// in P, one directly above a hole's edge lies in that hole or, outside it, in P.
 class Locations {
  public:
-  Locations(const IPolygon& p, std::vector<IPoint> points) : points_(std::move(points)) {
-    std::sort(points_.begin(), points_.end(), exact::lex_less);
-    points_.erase(std::unique(points_.begin(), points_.end()), points_.end());
-    if (!points_.empty()) found_ = sweep::locate(sweep::rings_of(p), points_);
+  // `uncrossed`: no two edges of p cross (see sweep::locate).
+  Locations(const IPolygon& p, bool uncrossed) : p_(p), uncrossed_(uncrossed) {}
+  // Locates those of `more` not located yet.
+  void add(std::vector<IPoint> more) {
+    std::sort(more.begin(), more.end(), exact::lex_less);
+    more.erase(std::unique(more.begin(), more.end()), more.end());
+    more.erase(std::remove_if(more.begin(), more.end(),
+                              [&](const IPoint& q) { return std::binary_search(points_.begin(), points_.end(), q, exact::lex_less); }),
+               more.end());
+    if (more.empty()) return;
+    std::vector<sweep::Location> found = sweep::locate(sweep::rings_of(p_), more, uncrossed_);
+    std::vector<IPoint> points;
+    std::vector<sweep::Location> all;
+    points.reserve(points_.size() + more.size());
+    all.reserve(points.capacity());
+    for (std::size_t i = 0, j = 0; i < points_.size() || j < more.size();) {
+      const bool old = j == more.size() || (i < points_.size() && exact::lex_less(points_[i], more[j]));
+      points.push_back(old ? points_[i] : more[j]);
+      all.push_back(old ? found_[i++] : found[j++]);
+    }
+    points_ = std::move(points);
+    found_ = std::move(all);
   }
   // +1 strictly inside P, 0 on its boundary, -1 outside.
   int in_polygon(const IPoint& q) const {
@@ -161,9 +181,15 @@ class Locations {
     if (it == points_.end() || !(*it == q)) throw GeometryError("internal: a nudge target was not located");
     return found_[static_cast<std::size_t>(it - points_.begin())];
   }
+  const IPolygon& p_;
+  bool uncrossed_;
   std::vector<IPoint> points_;
   std::vector<sweep::Location> found_;
 };
+
+using Segment = std::pair<IPoint, IPoint>;
+// An edge that a vertex (boundary, index) of a contact touches.
+using Touch = std::pair<std::pair<int, int>, Segment>;
 
 // Where a vertex of a touching contact may move: a grid point next to it that
 // lies strictly inside P (into P's interior angle there), or failing that one
@@ -174,7 +200,7 @@ class Locations {
 class Nudge {
  public:
   // `near` holds the edges of the contact: the new edges must not meet them.
-  Nudge(int boundary, const IRing& r, std::size_t i, const std::vector<std::pair<IPoint, IPoint>>& near)
+  Nudge(int boundary, const IRing& r, std::size_t i, std::span<const Touch> near)
       : own_(boundary), near_(near) {
     const std::size_t n = r.size();
     p_ = r[(i + n - 1) % n];
@@ -199,18 +225,14 @@ class Nudge {
     my_ /= m;
   }
 
-  // The points step_inside() looks at, and those target() may look at
-  // besides, to be located beforehand.
-  void neighbours(std::vector<IPoint>& out) const {
-    for (i64 dx = -1; dx <= 1; ++dx)
-      for (i64 dy = -1; dy <= 1; ++dy)
-        if (dx != 0 || dy != 0) out.push_back({v_.x + dx, v_.y + dy});
-  }
+  // The points step_inside() looks up, and those target() may look up
+  // besides, to be located beforehand: only steps into the angle tried
+  // are looked up (see qualifies()).
+  void neighbours(std::vector<IPoint>& out) const { lookups(true, false, out); }
   void candidates(std::vector<IPoint>& out) const {
-    neighbours(out);
-    for (const double side : {1.0, -1.0})
-      for (double len = 2; len <= std::min(kMaxSteps, shortest_ / 4); len *= 2)
-        out.push_back({v_.x + std::llround(side * mx_ * len), v_.y + std::llround(side * my_ * len)});
+    lookups(true, true, out);
+    lookups(false, false, out);
+    lookups(false, true, out);
   }
 
   // The neighbour target() tries first, or v itself when none qualifies.
@@ -229,6 +251,23 @@ class Nudge {
   }
 
  private:
+  // The points qualifies() looks up for the eight neighbours or the steps
+  // along the bisector into P's interior angle (into_p) or the exterior angle.
+  void lookups(bool into_p, bool bisector, std::vector<IPoint>& out) const {
+    auto add = [&](i64 dx, i64 dy) {
+      if ((dx != 0 || dy != 0) && (into_p ? into_interior(p_, v_, q_, dx, dy) : into_interior(q_, v_, p_, dx, dy)))
+        out.push_back({v_.x + dx, v_.y + dy});
+    };
+    if (!bisector) {
+      for (i64 dx = -1; dx <= 1; ++dx)
+        for (i64 dy = -1; dy <= 1; ++dy) add(dx, dy);
+      return;
+    }
+    const double side = into_p ? 1 : -1;
+    for (double len = 2; len <= std::min(kMaxSteps, shortest_ / 4); len *= 2)
+      add(std::llround(side * mx_ * len), std::llround(side * my_ * len));
+  }
+
   // A step strictly into P's interior angle that lands strictly inside P; or
   // strictly into the exterior angle, landing strictly outside P on v's side.
   bool qualifies(i64 dx, i64 dy, bool into_p) const {
@@ -249,9 +288,9 @@ class Nudge {
     };
     // Nor may the vertex stay within a step of them (a step along a
     // nearly parallel edge keeps a gap too thin to resolve).
-    return std::none_of(near_.begin(), near_.end(), [&](const auto& e) {
-      return worse(p_, e.first, e.second) || worse(q_, e.first, e.second) ||
-             exact::within_a_step(e.first, e.second, to);
+    return std::none_of(near_.begin(), near_.end(), [&](const Touch& t) {
+      const auto& [c, d] = t.second;
+      return worse(p_, c, d) || worse(q_, c, d) || exact::within_a_step(c, d, to);
     });
   }
 
@@ -298,7 +337,7 @@ class Nudge {
 
   static constexpr double kMaxSteps = 4096;
   int own_;  // the vertex's boundary
-  const std::vector<std::pair<IPoint, IPoint>>& near_;
+  std::span<const Touch> near_;
   mutable const Locations* where_ = nullptr;
   IPoint p_, v_, q_;
   double mx_ = 0, my_ = 0, shortest_ = 0;
@@ -317,9 +356,6 @@ std::vector<std::pair<EdgeRef, EdgeRef>> contact_pairs(sweep::Contacts c) {
   c.meeting.insert(c.meeting.end(), c.close.begin(), c.close.end());
   return c.meeting;
 }
-std::vector<std::pair<EdgeRef, EdgeRef>> contact_pairs(const sweep::Rings& rings) {
-  return contact_pairs(sweep::contacts(rings));
-}
 
 // Of the endpoints f0, f1, e0, e1 (0..3), the one closest to the other
 // segment, if it lies within one grid step of it; otherwise -1.
@@ -337,22 +373,52 @@ int endpoint_within_a_step(const IPoint& e0, const IPoint& e1, const IPoint& f0,
   return d[best] <= 1 ? best : -1;
 }
 
-// Whether an edge at one of the vertices `moved` crosses another edge of p:
-// one pass over the edges for each such vertex.
-bool moved_edges_cross(const IPolygon& p, const std::set<std::pair<int, int>>& moved) {
+// The pairs of edges of p that meet, one of them an edge at one of the
+// vertices `at`, each pair once with the smaller EdgeRef first, sorted (what
+// sweep::meeting_edges() reports of those edges): one pass over the edges
+// against an index of the few edges at `at`.
+std::vector<std::pair<EdgeRef, EdgeRef>> meeting_at(const IPolygon& p, const std::set<std::pair<int, int>>& at) {
+  std::vector<std::pair<EdgeRef, EdgeRef>> out;
+  if (at.empty()) return out;
   const sweep::Rings rings = sweep::rings_of(p);
-  for (const auto& [k, i] : moved) {
+  std::vector<detail::BoundaryEdge> edges;
+  for (const auto& [k, i] : at) {
     const int n = static_cast<int>(ring_of(p, k).size());
-    for (const EdgeRef e : {EdgeRef{k, (i + n - 1) % n}, EdgeRef{k, i}}) {
-      const auto [a, b] = edge_of(rings, e);
-      for (std::size_t r = 0; r < rings.size(); ++r)
-        for (std::size_t j = 0; j < rings[r]->size(); ++j) {
-          const auto [c, d] = edge_of(rings, EdgeRef{static_cast<int>(r), static_cast<int>(j)});
-          if (exact::segments_cross(a, b, c, d)) return true;
-        }
+    for (const int j : {(i + n - 1) % n, i}) {
+      const auto [a, b] = edge_of(rings, EdgeRef{k, j});
+      edges.push_back({k, j, a, b});
     }
   }
-  return false;
+  std::sort(edges.begin(), edges.end(), [](const auto& x, const auto& y) {
+    return std::tie(x.boundary, x.index) < std::tie(y.boundary, y.index);
+  });
+  edges.erase(std::unique(edges.begin(), edges.end(),
+                          [](const auto& x, const auto& y) { return x.boundary == y.boundary && x.index == y.index; }),
+              edges.end());
+  const detail::EdgeIndex index(edges);
+  const auto& indexed = index.edges();
+  for (std::size_t k = 0; k < rings.size(); ++k) {
+    const IRing& r = *rings[k];
+    for (std::size_t j = 0; j < r.size(); ++j) {
+      const IPoint& c = r[j];
+      const IPoint& d = r[j + 1 == r.size() ? 0 : j + 1];
+      const EdgeRef f{static_cast<int>(k), static_cast<int>(j)};
+      index.any_near_segment(c, d, [&](int id) {
+        const detail::BoundaryEdge& e = indexed[static_cast<std::size_t>(id)];
+        if ((e.boundary != f.boundary || e.index != f.index) && exact::segments_meet(e.a, e.b, c, d)) {
+          const EdgeRef x{e.boundary, e.index};
+          out.push_back(std::tie(x.boundary, x.index) < std::tie(f.boundary, f.index) ? std::pair{x, f} : std::pair{f, x});
+        }
+        return false;
+      });
+    }
+  }
+  auto key = [](const std::pair<EdgeRef, EdgeRef>& q) {
+    return std::tuple{q.first.boundary, q.first.index, q.second.boundary, q.second.index};
+  };
+  std::sort(out.begin(), out.end(), [&](const auto& x, const auto& y) { return key(x) < key(y); });
+  out.erase(std::unique(out.begin(), out.end(), [&](const auto& x, const auto& y) { return key(x) == key(y); }), out.end());
+  return out;
 }
 
 // Clipper's strictly simple output may still let rings touch: a hole at a
@@ -360,14 +426,17 @@ bool moved_edges_cross(const IPolygon& p, const std::set<std::pair<int, int>>& m
 // edge. Later stages need P simple (the medial axis needs the two sides of P
 // apart), so each touching vertex moves one grid step (2^-27 of the extent)
 // into P's interior angle there, which opens the contact into a neck.
-// `first` holds sweep::contacts() of p as it comes in.
-void separate_touching(IPolygon& p, const sweep::Contacts& first) {
+// `first` holds sweep::contacts() of p as it comes in; when no step opens
+// every contact, the error is thrown with `last` holding sweep::contacts() of
+// p as it is left.
+void separate_touching(IPolygon& p, const sweep::Contacts& first, sweep::Contacts& last) {
   // Rounds go on while they leave fewer contacts than before (a vertex that
   // waits, or a new contact a step made, takes another); contacts that steps
   // only shuffle around end them.
   std::size_t fewest = std::numeric_limits<std::size_t>::max();
   for (int round = 0, idle = 0; round < 16 && idle < 3; ++round) {
-    const auto pairs = round == 0 ? contact_pairs(first) : contact_pairs(sweep::rings_of(p));
+    last = round == 0 ? first : sweep::contacts(sweep::rings_of(p));
+    const auto pairs = contact_pairs(last);
     idle = pairs.size() < fewest ? 0 : idle + 1;
     fewest = std::min(fewest, pairs.size());
     if (pairs.empty()) return;
@@ -405,19 +474,29 @@ void separate_touching(IPolygon& p, const sweep::Contacts& first) {
     std::sort(moves.begin(), moves.end());
     moves.erase(std::unique(moves.begin(), moves.end()), moves.end());
     const IPolygon before = p;
-    // The edges each vertex of a contact touches: its moved edges must stay off them.
-    std::map<std::pair<int, int>, std::vector<std::pair<IPoint, IPoint>>> near;
+    // The edges each vertex of a contact touches: its moved edges must stay
+    // off them. By vertex (boundary, index), in one sorted array.
+    std::vector<Touch> touched;
+    touched.reserve(4 * pairs.size());
     auto segment = [&](const EdgeRef& e) {
       const IRing& r = ring_of(before, e.boundary);
-      return std::pair{r[static_cast<std::size_t>(e.index)], r[(static_cast<std::size_t>(e.index) + 1) % r.size()]};
+      return Segment{r[static_cast<std::size_t>(e.index)], r[(static_cast<std::size_t>(e.index) + 1) % r.size()]};
     };
     for (const auto& [e, f] : pairs) {
       for (const auto& [from, to] : {std::pair{e, f}, std::pair{f, e}}) {
         const int n = static_cast<int>(ring_of(before, from.boundary).size());
-        near[{from.boundary, from.index}].push_back(segment(to));
-        near[{from.boundary, (from.index + 1) % n}].push_back(segment(to));
+        touched.emplace_back(std::pair{from.boundary, from.index}, segment(to));
+        touched.emplace_back(std::pair{from.boundary, (from.index + 1) % n}, segment(to));
       }
     }
+    // (Only which edges a vertex touches matters, not their order.)
+    std::sort(touched.begin(), touched.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    auto near_of = [&](int k, int i) {
+      const auto lo = std::partition_point(touched.begin(), touched.end(),
+                                           [&](const Touch& t) { return t.first < std::pair{k, i}; });
+      const auto hi = std::partition_point(lo, touched.end(), [&](const Touch& t) { return t.first == std::pair{k, i}; });
+      return std::span<const Touch>(touched.data() + (lo - touched.begin()), static_cast<std::size_t>(hi - lo));
+    };
     // Where several vertices coincide, only the last moves in this round:
     // moving two of them at once can make their edges cross.
     std::set<std::pair<i64, i64>> moved;
@@ -427,22 +506,29 @@ void separate_touching(IPolygon& p, const sweep::Contacts& first) {
       const auto [k, i] = *it;
       const IPoint at = ring_of(before, k)[static_cast<std::size_t>(i)];
       if (!moved.insert({at.x, at.y}).second) continue;
-      nudges.emplace_back(*it, Nudge(k, ring_of(before, k), static_cast<std::size_t>(i), near[{k, i}]));
+      nudges.emplace_back(*it, Nudge(k, ring_of(before, k), static_cast<std::size_t>(i), near_of(k, i)));
       nudges.back().second.neighbours(candidates);
     }
     // Most vertices step to a neighbour inside P: their neighbours are
     // located first, and the further points only for the others.
     std::vector<IPoint> steps(nudges.size());
-    {
-      const Locations near_points(before, std::move(candidates));
-      candidates.clear();
-      for (std::size_t j = 0; j < nudges.size(); ++j) {
-        steps[j] = nudges[j].second.step_inside(near_points);
-        if (steps[j] == ring_of(before, nudges[j].first.first)[static_cast<std::size_t>(nudges[j].first.second)])
-          nudges[j].second.candidates(candidates);
-      }
+    // No pair of the round's contacts crosses: then no edges cross at all.
+    const sweep::Rings before_rings = sweep::rings_of(before);
+    const bool uncrossed = std::none_of(last.meeting.begin(), last.meeting.end(), [&](const auto& m) {
+      const sweep::Rings& rings = before_rings;
+      const auto [a, b] = edge_of(rings, m.first);
+      const auto [c, d] = edge_of(rings, m.second);
+      return exact::segments_cross(a, b, c, d);
+    });
+    Locations where(before, uncrossed);
+    where.add(std::move(candidates));
+    candidates.clear();
+    for (std::size_t j = 0; j < nudges.size(); ++j) {
+      steps[j] = nudges[j].second.step_inside(where);
+      if (steps[j] == ring_of(before, nudges[j].first.first)[static_cast<std::size_t>(nudges[j].first.second)])
+        nudges[j].second.candidates(candidates);
     }
-    const Locations where(before, std::move(candidates));
+    where.add(std::move(candidates));
     // A vertex no step can free stays where it is: the others still move, so
     // that closing with squares (see open_contacts) is left only the
     // contacts nudging cannot open.
@@ -471,14 +557,18 @@ void separate_touching(IPolygon& p, const sweep::Contacts& first) {
     // the contact: such a step is taken back (the vertex counts as stuck).
     // Steps to a neighbour need no check: each lands strictly inside P as it
     // was, never where another vertex was. Only a crossing at an edge of a
-    // vertex in `far` undoes anything, so when a direct test of those few
-    // edges finds none, the sweep below would undo nothing and is skipped.
-    constexpr std::size_t kDirectTest = 16;  // far vertices, each a pass over the edges
-    const bool may_cross = far.size() > kDirectTest || moved_edges_cross(p, far);
-    for (bool undone = !far.empty() && may_cross; undone;) {
+    // vertex in `far` undoes anything, so only the edges that meet those are
+    // looked at, pair by pair in order, each pass over the vertices of `far`
+    // still away from where they were.
+    for (bool undone = !far.empty(); undone;) {
       undone = false;
+      for (auto it = far.begin(); it != far.end();) {
+        const auto [k, i] = *it;
+        it = ring_of(p, k)[static_cast<std::size_t>(i)] == ring_of(before, k)[static_cast<std::size_t>(i)] ? far.erase(it)
+                                                                                                           : std::next(it);
+      }
       const sweep::Rings rings = sweep::rings_of(p);
-      for (const auto& [e, f] : sweep::meeting_edges(rings, kEveryPair)) {
+      for (const auto& [e, f] : meeting_at(p, far)) {
         const auto [a, b] = edge_of(rings, e);
         const auto [c, d] = edge_of(rings, f);
         if (!exact::segments_cross(a, b, c, d)) continue;
@@ -500,7 +590,8 @@ void separate_touching(IPolygon& p, const sweep::Contacts& first) {
         }))
       throw *stuck;
   }
-  if (!contact_pairs(sweep::rings_of(p)).empty()) throw GeometryError("cannot separate boundaries that touch");
+  last = sweep::contacts(sweep::rings_of(p));
+  if (!contact_pairs(last).empty()) throw GeometryError("cannot separate boundaries that touch");
 }
 
 // Where two edges meet: the end points that lie on the other edge, or failing
@@ -566,7 +657,6 @@ std::vector<IPoint> contact_points(const IPolygon& p, const sweep::Contacts& con
   return at;
 }
 
-std::vector<IPoint> contact_points(const IPolygon& p) { return contact_points(p, sweep::contacts(sweep::rings_of(p))); }
 
 // Of the sorted points `at`, those within `reach` grid steps (in x and in y)
 // of one of `left`.
@@ -603,9 +693,10 @@ IPolygon close_contacts(const IPolygon& p, const sweep::Contacts& contacts, i64 
 // Moving a vertex of a contact can leave a hole on the wrong side of the outer
 // ring where the two share a run of collinear edges (fuzzing found one: a
 // sliver hole left outside, so P's area was wrong). Every hole must stay
-// inside the outer ring.
-void require_nested(const IPolygon& p) {
-  if (!sweep::is_simple_and_nested(p))
+// inside the outer ring. p has no contacts left, and `contacts` are
+// sweep::contacts() of p, which test the nesting as well.
+void require_nested(const IPolygon& p, const sweep::Contacts& contacts) {
+  if (!contacts.nested)
     throw GeometryError("a hole left the outer ring while separating contacts", p.holes.empty() ? 0 : 1, 0);
 }
 
@@ -641,17 +732,18 @@ IPolygon open_contacts(const Grid& g, IPolygon ip) {
     IPolygon opened = ip;
     // The contacts of ip, found once for the nudging and for the squares.
     const sweep::Contacts contacts = sweep::contacts(sweep::rings_of(ip));
+    sweep::Contacts left;
     bool nested = true;
     try {
-      separate_touching(opened, contacts);
+      separate_touching(opened, contacts, left);
       nested = false;
-      require_nested(opened);
+      require_nested(opened, left);
       return opened;
     } catch (const GeometryError& e) {
       if (half > 256) throw unseparable(g, opened, e);
       try {
         // When nudging let a hole out of the outer ring, every contact is closed.
-        ip = close_contacts(ip, contacts, half, nested ? contact_points(opened) : std::vector<IPoint>{});
+        ip = close_contacts(ip, contacts, half, nested ? contact_points(opened, left) : std::vector<IPoint>{});
       } catch (const GeometryError& closing) {
         throw unseparable(g, ip, closing);
       }

@@ -10,7 +10,11 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <iterator>
+#include <cstddef>
+#include <memory>
 #include <memory_resource>
+#include <new>
 #include <set>
 #include <type_traits>
 
@@ -43,8 +47,8 @@ bool folds_back(const Seg& e, const Seg& f) {
 
 bool consecutive(const Seg& e, const Seg& f) {
   if (e.ring != f.ring) return false;
-  const int d = (e.index - f.index + e.ring_size) % e.ring_size;
-  return d == 1 || d == e.ring_size - 1;
+  const int d = e.index - f.index;  // without a division: this runs for every pair tested
+  return d == 1 || d == -1 || d == e.ring_size - 1 || d == 1 - e.ring_size;
 }
 
 bool meet(const Seg& e, const Seg& f) {
@@ -101,38 +105,116 @@ struct Event {
   bool operator<(const Event& o) const { return key < o.key || (key == o.key && order < o.order); }
 };
 
+// The edges of the rings, ring by ring: an edge's id is its place here.
+std::vector<Seg> segments(const Rings& rings) {
+  std::size_t n = 0;
+  for (const IRing* r : rings) n += r->size();
+  std::vector<Seg> segs;
+  segs.reserve(n);
+  for (std::size_t k = 0; k < rings.size(); ++k) {
+    const IRing& r = *rings[k];
+    const int m = static_cast<int>(r.size());
+    for (int i = 0; i < m; ++i) {
+      Seg s;
+      s.a = r[static_cast<std::size_t>(i)];
+      s.b = r[static_cast<std::size_t>(i + 1 == m ? 0 : i + 1)];
+      s.forward = !lex_less(s.b, s.a);
+      s.lo = s.forward ? s.a : s.b;
+      s.hi = s.forward ? s.b : s.a;
+      s.ring = static_cast<int>(k);
+      s.index = i;
+      s.ring_size = m;
+      segs.push_back(s);
+    }
+  }
+  return segs;
+}
+
+// The status's nodes, all of one size: a free list over blocks that grow,
+// a few instructions per node where the general pool takes a hundred.
+class Nodes : public std::pmr::memory_resource {
+ private:
+  void* do_allocate(std::size_t bytes, std::size_t align) override {
+    if (bytes > kNode || align > alignof(std::max_align_t)) return upstream()->allocate(bytes, align);
+    if (free_ != nullptr) {
+      Free* f = free_;
+      free_ = f->next;
+      return f;
+    }
+    if (left_ == 0) {
+      blocks_.emplace_back(new Slot[kBlock]);
+      next_ = blocks_.back().get();
+      left_ = kBlock;
+    }
+    --left_;
+    return next_++;
+  }
+  void do_deallocate(void* p, std::size_t bytes, std::size_t align) override {
+    if (bytes > kNode || align > alignof(std::max_align_t)) return upstream()->deallocate(p, bytes, align);
+    free_ = new (p) Free{free_};
+  }
+  bool do_is_equal(const std::pmr::memory_resource& o) const noexcept override { return this == &o; }
+  static std::pmr::memory_resource* upstream() { return std::pmr::new_delete_resource(); }
+
+  static constexpr std::size_t kNode = 48;  // a std::set<int> node is 40 bytes
+  static constexpr std::size_t kBlock = 1024;
+  struct alignas(std::max_align_t) Slot {
+    unsigned char bytes[kNode];
+  };
+  struct Free {
+    Free* next;
+  };
+  std::vector<std::unique_ptr<Slot[]>> blocks_;
+  Slot* next_ = nullptr;
+  std::size_t left_ = 0;
+  Free* free_ = nullptr;
+};
+
+// A vertex: the edge that starts there in ring order and the one before it.
+struct Corner {
+  std::uint64_t key;
+  int out, in;
+};
+
 class Sweep {
  public:
-  explicit Sweep(const Rings& rings, const std::vector<IPoint>& queries = {}) : status_(Below{&segs_}, &pool_) {
-    std::size_t n = 0;
-    for (const IRing* r : rings) n += r->size();
-    segs_.reserve(n);
-    events_.reserve(2 * n + queries.size());
-    for (std::size_t i = 0; i < queries.size(); ++i) events_.push_back({queries[i], static_cast<int>(i), 3});
-    for (std::size_t k = 0; k < rings.size(); ++k) {
-      const IRing& r = *rings[k];
-      const int m = static_cast<int>(r.size());
-      for (int i = 0; i < m; ++i) {
-        Seg s;
-        s.a = r[static_cast<std::size_t>(i)];
-        s.b = r[static_cast<std::size_t>(i + 1 == m ? 0 : i + 1)];
-        s.forward = !lex_less(s.b, s.a);
-        s.lo = s.forward ? s.a : s.b;
-        s.hi = s.forward ? s.b : s.a;
-        s.ring = static_cast<int>(k);
-        s.index = i;
-        s.ring_size = m;
-        const int id = static_cast<int>(segs_.size());
-        segs_.push_back(s);
-        if (s.lo == s.hi) {
-          events_.push_back({s.lo, id, 2});
-        } else {
-          events_.push_back({s.lo, id, 1});
-          events_.push_back({s.hi, id, 0});
-        }
-      }
+  explicit Sweep(const Rings& rings, const std::vector<IPoint>& queries = {})
+      : segs_(segments(rings)), status_(Below{&segs_}, &pool_) {
+    const std::size_t n = segs_.size();
+    // The vertices are sorted, not the events: half as many records, and the
+    // few events at one point are put in order there.
+    std::vector<Corner> corners;
+    corners.reserve(n);
+    for (std::size_t id = 0; id < n; ++id) {
+      const Seg& s = segs_[id];
+      const int i = static_cast<int>(id);
+      corners.push_back({Event(s.a, 0, 0).key, i, s.index == 0 ? i + s.ring_size - 1 : i - 1});
     }
-    std::sort(events_.begin(), events_.end());
+    std::sort(corners.begin(), corners.end(), [](const Corner& x, const Corner& y) { return x.key < y.key; });
+    events_.reserve(2 * n + queries.size());
+    for (std::size_t c = 0; c < corners.size();) {
+      const std::size_t group = events_.size();
+      const IPoint p = segs_[static_cast<std::size_t>(corners[c].out)].a;
+      for (const std::uint64_t key = corners[c].key; c < corners.size() && corners[c].key == key; ++c) {
+        const Seg& out = segs_[static_cast<std::size_t>(corners[c].out)];
+        const Seg& in = segs_[static_cast<std::size_t>(corners[c].in)];
+        // A zero-length edge is one event, at its first vertex.
+        events_.push_back({p, corners[c].out, out.lo == out.hi ? 2 : out.forward ? 1 : 0});
+        if (!(in.lo == in.hi)) events_.push_back({p, corners[c].in, in.forward ? 0 : 1});
+      }
+      if (events_.size() - group > 2) std::sort(events_.begin() + static_cast<std::ptrdiff_t>(group), events_.end());
+      else if (events_.size() - group == 2 && events_.back() < events_[group]) std::swap(events_.back(), events_[group]);
+    }
+    if (!queries.empty()) {
+      std::vector<Event> asked;
+      asked.reserve(queries.size());
+      for (std::size_t i = 0; i < queries.size(); ++i) asked.push_back({queries[i], static_cast<int>(i), 3});
+      if (!std::is_sorted(asked.begin(), asked.end())) std::sort(asked.begin(), asked.end());
+      std::vector<Event> all;
+      all.reserve(events_.size() + asked.size());
+      std::merge(asked.begin(), asked.end(), events_.begin(), events_.end(), std::back_inserter(all));
+      events_ = std::move(all);
+    }
     where_.resize(segs_.size(), status_.end());
   }
 
@@ -243,7 +325,7 @@ class Sweep {
   std::vector<Seg> segs_;
   std::vector<Event> events_;
   // Every edge comes in and goes out of the status once: its nodes are pooled.
-  std::pmr::unsynchronized_pool_resource pool_;
+  Nodes pool_;
   Status status_;
   std::vector<Status::const_iterator> where_;
 };
@@ -344,6 +426,65 @@ std::vector<std::pair<EdgeRef, EdgeRef>> close_pairs(const Rings& rings, std::si
   return out;
 }
 
+namespace {
+
+// The nesting test of is_simple_and_nested(), run alongside a sweep: each
+// hole's first vertex in sweep order, where both its edges start, must lie
+// inside the outer ring and outside every other hole.
+class Nesting {
+ public:
+  explicit Nesting(const Rings& rings) : ccw_(rings.size()) {
+    int base = 0;  // edge ids count the edges ring by ring
+    for (std::size_t k = 0; k < rings.size(); ++k) {
+      const IRing& r = *rings[k];
+      const int m = static_cast<int>(r.size());
+      if (m < 3) valid_ = false;
+      if (m == 0) continue;
+      const auto a = exact::twice_area(r);
+      if (a == 0) valid_ = false;
+      ccw_[k] = a > 0;
+      const int i = static_cast<int>(std::min_element(r.begin(), r.end(), lex_less) - r.begin());
+      if (k > 0) starts_.push_back({r[static_cast<std::size_t>(i)], base + i, base + (i + m - 1) % m});
+      base += m;
+    }
+    std::sort(starts_.begin(), starts_.end(), [](const Start& x, const Start& y) {
+      return lex_less(x.at, y.at) || (x.at == y.at && x.from < y.from);
+    });
+  }
+  // Every ring has three vertices and nonzero area.
+  [[nodiscard]] bool valid() const { return valid_; }
+  [[nodiscard]] static bool no_zero_length(const Sweep& sweep) {
+    return std::none_of(sweep.segs().begin(), sweep.segs().end(), [](const Seg& s) { return s.lo == s.hi; });
+  }
+  // Once the edges starting at `at` are in the status: false when a hole
+  // starting there is not inside the outer ring and outside every other
+  // hole, that is, not directly above an edge of the outer ring with its
+  // interior above, or of another hole with that hole's interior below.
+  bool check(const Sweep& sweep, const IPoint& at) {
+    for (; next_ < starts_.size() && !lex_less(at, starts_[next_].at); ++next_) {
+      const int below = sweep.below(starts_[next_].from, starts_[next_].into);
+      if (below < 0) return nested_ = false;
+      const Seg& s = sweep.segs()[static_cast<std::size_t>(below)];
+      const bool interior_above = s.forward == ccw_[static_cast<std::size_t>(s.ring)];
+      if ((s.ring == 0) != interior_above) return nested_ = false;
+    }
+    return nested_;
+  }
+
+ private:
+  struct Start {
+    IPoint at;
+    int from, into;
+  };
+  std::vector<bool> ccw_;
+  std::vector<Start> starts_;
+  std::size_t next_ = 0;
+  bool valid_ = true;
+  bool nested_ = true;
+};
+
+}  // namespace
+
 Contacts contacts(const Rings& rings) {
   using Pair = std::pair<EdgeRef, EdgeRef>;
   auto less = [](const Pair& x, const Pair& y) {
@@ -357,9 +498,11 @@ Contacts contacts(const Rings& rings) {
   Contacts out;
   const std::vector<IRing> other = swapped(rings);
   bool first = true;
+  Nesting nesting(rings);
   for (const Rings& frame : {rings, pointers(other)}) {
     Sweep sweep(frame);
     const auto& segs = sweep.segs();
+    if (first) out.nested = nesting.valid() && Nesting::no_zero_length(sweep);
     auto pair_of = [&](int u, int v) {
       EdgeRef r1 = ref(segs[static_cast<std::size_t>(u)]), r2 = ref(segs[static_cast<std::size_t>(v)]);
       if (ref_less(r2, r1)) std::swap(r1, r2);
@@ -371,7 +514,11 @@ Contacts contacts(const Rings& rings) {
           if (first) out.meeting.push_back(pair_of(u, v));
           return true;
         },
-        [](const IPoint&) { return true; }, [](int, int) {},
+        [&](const IPoint& at) {
+          if (first && out.nested) out.nested = nesting.check(sweep, at);
+          return true;
+        },
+        [](int, int) {},
         [&](int u, int v) {
           out.close.push_back(pair_of(u, v));
           return true;
@@ -383,55 +530,48 @@ Contacts contacts(const Rings& rings) {
   return out;
 }
 
+namespace {
+
+// Whether every edge is horizontal or vertical (a tracing along pixel
+// edges): then no vertex lies within a step of an edge without touching it,
+// for its distance from one is a whole number of steps.
+bool axis_parallel(const Rings& rings) {
+  for (const IRing* r : rings)
+    for (std::size_t i = 0, n = r->size(); i < n; ++i) {
+      const IPoint& a = (*r)[i];
+      const IPoint& b = (*r)[i + 1 == n ? 0 : i + 1];
+      if (a.x != b.x && a.y != b.y) return false;
+    }
+  return true;
+}
+
+// The checks of is_simple_and_nested() in the polygon's own frame: every
+// ring has three vertices and nonzero area, no edge has zero length, no two
+// edges meet, no vertex lies within a step of the edges just below and above
+// it (with `clearance`), and every hole lies inside the outer ring and
+// outside every other hole.
+bool simple_and_nested_in_frame(const Rings& rings, bool clearance) {
+  Nesting nesting(rings);
+  if (!nesting.valid()) return false;
+  Sweep sweep(rings);
+  if (!nesting.no_zero_length(sweep)) return false;
+  bool simple = true;
+  auto nested = [&](const IPoint& at) { return simple = nesting.check(sweep, at); };
+  auto fault = [&](int, int) { return simple = false; };
+  if (clearance) sweep.run(false, fault, nested, [](int, int) {}, fault);
+  else sweep.run(false, fault, nested, [](int, int) {});
+  return simple;
+}
+
+}  // namespace
+
 bool is_simple_and_nested(const IPolygon& p) {
   const Rings rings = rings_of(p);
-  std::vector<bool> ccw(rings.size());
-  // Each hole's first vertex in sweep order, where both its edges start, as
-  // the ids of those two edges (ids count the edges ring by ring).
-  struct Start {
-    IPoint at;
-    int from, into;
-  };
-  std::vector<Start> starts;
-  int base = 0;
-  for (std::size_t k = 0; k < rings.size(); ++k) {
-    const IRing& r = *rings[k];
-    const int m = static_cast<int>(r.size());
-    if (m < 3) return false;
-    const auto a = exact::twice_area(r);
-    if (a == 0) return false;
-    ccw[k] = a > 0;
-    const int i = static_cast<int>(std::min_element(r.begin(), r.end(), lex_less) - r.begin());
-    if (k > 0) starts.push_back({r[static_cast<std::size_t>(i)], base + i, base + (i + m - 1) % m});
-    base += m;
-  }
-  std::sort(starts.begin(), starts.end(), [](const Start& x, const Start& y) {
-    return lex_less(x.at, y.at) || (x.at == y.at && x.from < y.from);
-  });
-  Sweep sweep(rings);
-  const auto& segs = sweep.segs();
-  for (const Seg& s : segs)
-    if (s.lo == s.hi) return false;
-  bool simple = true;
-  std::size_t next = 0;
-  sweep.run(
-      false, [&](int, int) { return simple = false; },
-      [&](const IPoint& at) {
-        for (; next < starts.size() && !lex_less(at, starts[next].at); ++next) {
-          // Inside the outer ring and outside every other hole: directly
-          // above an edge of the outer ring with its interior above, or of
-          // another hole with that hole's interior below.
-          const int below = sweep.below(starts[next].from, starts[next].into);
-          if (below < 0) return simple = false;
-          const Seg& s = segs[static_cast<std::size_t>(below)];
-          const bool interior_above = s.forward == ccw[static_cast<std::size_t>(s.ring)];
-          if ((s.ring == 0) != interior_above) return simple = false;
-        }
-        return true;
-      },
-      [](int, int) {}, [&](int, int) { return simple = false; });
-  if (!simple) return false;
+  const bool axis = axis_parallel(rings);
+  if (!simple_and_nested_in_frame(rings, !axis)) return false;
+  if (axis) return true;
   // The clearance in the other frame (no edges meet, so only that is left).
+  bool simple = true;
   const std::vector<IRing> other = swapped(rings);
   Sweep(pointers(other))
       .run(
@@ -440,22 +580,53 @@ bool is_simple_and_nested(const IPolygon& p) {
   return simple;
 }
 
-std::vector<Location> locate(const Rings& rings, const std::vector<IPoint>& queries) {
+std::vector<Location> locate(const Rings& rings, const std::vector<IPoint>& queries, bool uncrossed) {
   std::vector<bool> ccw(rings.size());
   for (std::size_t k = 0; k < rings.size(); ++k) ccw[k] = exact::twice_area(*rings[k]) > 0;
   std::vector<Location> out(queries.size());
+  auto answer = [&](const std::vector<Seg>& segs, int i, int below) {
+    Location& l = out[static_cast<std::size_t>(i)];
+    l.on_boundary = below == -2;
+    if (below < 0) return;
+    const Seg& s = segs[static_cast<std::size_t>(below)];
+    l.ring = s.ring;
+    l.inside = s.forward == ccw[static_cast<std::size_t>(s.ring)];
+  };
+  constexpr std::size_t kFewQueries = 32;  // about what one sweep costs
+  if (uncrossed && queries.size() <= kFewQueries) {
+    // While no edges cross, the status order is the same at every point
+    // where two edges are both active: what the sweep's status holds
+    // directly below a point is, of the edges active there and below it, the
+    // highest in that order, and the point is on the boundary when it is a
+    // vertex or on an active edge.
+    const std::vector<Seg> segs = segments(rings);
+    const Below order{&segs};
+    for (std::size_t i = 0; i < queries.size(); ++i) {
+      const IPoint& q = queries[i];
+      int below = -1;
+      for (std::size_t u = 0; u < segs.size(); ++u) {
+        const Seg& s = segs[u];
+        if (s.lo == q || s.hi == q) {
+          below = -2;
+          break;
+        }
+        if (!lex_less(s.lo, q) || !lex_less(q, s.hi)) continue;
+        const i64 o = orient(s.lo, s.hi, q);
+        if (o == 0) {
+          below = -2;
+          break;
+        }
+        if (o > 0 && (below < 0 || order(below, static_cast<int>(u)))) below = static_cast<int>(u);
+      }
+      answer(segs, static_cast<int>(i), below);
+    }
+    return out;
+  }
   Sweep sweep(rings, queries);
   const auto& segs = sweep.segs();
   sweep.run(
       false, [](int, int) { return true; }, [](const IPoint&) { return true; },
-      [&](int i, int below) {
-        Location& l = out[static_cast<std::size_t>(i)];
-        l.on_boundary = below == -2;
-        if (below < 0) return;
-        const Seg& s = segs[static_cast<std::size_t>(below)];
-        l.ring = s.ring;
-        l.inside = s.forward == ccw[static_cast<std::size_t>(s.ring)];
-      });
+      [&](int i, int below) { answer(segs, i, below); });
   return out;
 }
 
