@@ -145,6 +145,25 @@ def growth(stages):
     return "\n".join(lines)
 
 
+def tool_growth(cli):
+    """Ratios of the command-line tool's whole-process wall and CPU time from one size to the next."""
+    lines = []
+    fams = []
+    for c in cli:
+        if c["family"] not in fams and c["family"] not in ("mask-2000x2000", "random-ring-2000"):
+            fams.append(c["family"])
+    for f in fams:
+        pts = sorted((c["n"], c["wall_s"], c["cpu_s"]) for c in cli
+                     if c["family"] == f and c.get("wall_s") is not None)
+        steps = []
+        for (n0, w0, c0), (n1, w1, c1) in zip(pts, pts[1:]):
+            if w0 > 0 and c0 > 0:
+                steps.append("%d -> %d: wall %.1fx, CPU %.1fx" % (n0, n1, w1 / w0, c1 / c0))
+        if steps:
+            lines.append("- %s: %s" % (f, "; ".join(steps)))
+    return "\n".join(lines)
+
+
 def plot(stages, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -205,6 +224,13 @@ def markdown(stages, cli, machine, svg, path):
     parts.append("")
     parts.append(growth(stages))
     parts.append("")
+    tool = tool_growth(cli)
+    if tool:
+        parts.append("Growth of the whole process, the command-line tool with the defaults (the issue's measure; "
+                     "sizes below 10k take a few tens of ms, mostly start-up):")
+        parts.append("")
+        parts.append(tool)
+        parts.append("")
     parts.append(table(stages, cli))
     others = [c for c in cli if c["family"] in ("mask-2000x2000", "random-ring-2000")]
     if others:
@@ -237,6 +263,8 @@ def main():
     print(slopes_table(stages))
     print()
     print(growth(stages))
+    print()
+    print(tool_growth(cli))
     for c in cli:
         if c["family"] in ("mask-2000x2000", "random-ring-2000"):
             print("%s: %s" % (c["family"], "did not finish" if c.get("wall_s") is None else
