@@ -35,9 +35,12 @@ std::vector<std::pair<EdgeRef, EdgeRef>> meeting_edges(const Rings& rings, std::
 std::vector<std::pair<EdgeRef, EdgeRef>> close_pairs(const Rings& rings, std::size_t max_report);
 
 // Both at once, in two sweeps instead of three: meeting_edges and
-// close_pairs with every pair reported.
+// close_pairs with every pair reported. When both are empty, `nested` is
+// is_simple_and_nested() of the rings (taken as a polygon, the outer ring
+// first), found in the same sweeps.
 struct Contacts {
   std::vector<std::pair<EdgeRef, EdgeRef>> meeting, close;
+  bool nested = false;
 };
 Contacts contacts(const Rings& rings);
 
@@ -56,7 +59,11 @@ struct Location {
   int ring = -1;
   bool inside = false;
 };
-// Every query at once, in O((n + q) log n).
-std::vector<Location> locate(const Rings& rings, const std::vector<IPoint>& queries);
+// Every query at once, in O((n + q) log n). With `uncrossed`, the caller's
+// word that no two edges cross at a point interior to both (as when no pair
+// meeting_edges() or contacts() reports crosses: the first crossing in sweep
+// order would be among them), a few points are each tested against every
+// edge instead, in O(q n), with the sweep's answers.
+std::vector<Location> locate(const Rings& rings, const std::vector<IPoint>& queries, bool uncrossed = false);
 
 }  // namespace alphadecomp::sweep

@@ -71,6 +71,13 @@ class Concavities {
   [[nodiscard]] const IPoint& grid(VertexRef v) const {
     return grid_[static_cast<std::size_t>(v.boundary)][static_cast<std::size_t>(v.index)];
   }
+  // detail::corner(shape, v) of any vertex, from the grid points kept.
+  [[nodiscard]] detail::Corner any_corner(VertexRef v) const {
+    const std::vector<IPoint>& ring = grid_[static_cast<std::size_t>(v.boundary)];
+    const std::size_t n = ring.size(), i = static_cast<std::size_t>(v.index);
+    const IPoint& apex = ring[i];
+    return {apex, ring[(i + 1) % n] - apex, ring[(i + n - 1) % n] - apex};
+  }
   [[nodiscard]] double at(VertexRef v) const {
     return value_[static_cast<std::size_t>(v.boundary)][static_cast<std::size_t>(v.index)];
   }
@@ -93,25 +100,6 @@ class Concavities {
   std::vector<std::vector<IPoint>> grid_;
 };
 
-// c(v) for the diagonal from v towards w: v's concavity when the diagonal runs
-// strictly through the angle above pi that P's edges and the made cuts at v
-// leave (there is at most one such angle), else 0. With resolve_ends, only
-// when it also splits that angle into two of at most pi (it resolves v), so
-// that a minimum takes one cut, not a fan of slivers along its own boundary.
-double end_concavity(const Shape& shape, const Concavities& conc, VertexRef v, const IPoint& w,
-                     const std::vector<Cut>& made_at_v, bool resolve_ends) {
-  const double c = conc.at(v);
-  if (c == 0) return 0;
-  const auto wedge = made_at_v.empty() ? std::optional<detail::Corner>(conc.corner(v))
-                                       : detail::reflex_wedge(shape, v, made_at_v);
-  if (!wedge) return 0;
-  const detail::IVec d = w - wedge->apex;
-  // With no cut made, v is a reflex vertex of P and every diagonal enters its angle.
-  if (!made_at_v.empty() && !wedge->inside(d)) return 0;
-  if (resolve_ends && !(detail::at_most_pi(wedge->out, d) && detail::at_most_pi(d, wedge->in))) return 0;
-  return c;
-}
-
 // A diagonal with its ends on P's grid.
 struct GridCut {
   VertexRef from, to;
@@ -121,12 +109,16 @@ struct GridCut {
 
 class MadeCuts {
  public:
-  explicit MadeCuts(const Concavities& conc) : conc_(conc) {}
+  MadeCuts(const Shape& shape, const Concavities& conc) : shape_(shape), conc_(conc) {}
   void add(const Cut& c) {
     all_.push_back(c);
     grid_.emplace_back(conc_, c.from, c.to);
-    at_[c.from].push_back(c);
-    at_[c.to].push_back(c);
+    for (VertexRef v : {c.from, c.to}) {
+      At& at = at_[v];
+      at.cuts.push_back(c);
+      // Only a minimum's angle is asked for (end_concavity()).
+      if (conc_.at(v) > 0) at.wedge = detail::reflex_wedge(shape_, v, at.cuts);
+    }
     ends_[c.from.boundary].insert(c.from.index);
     ends_[c.to.boundary].insert(c.to.index);
   }
@@ -149,8 +141,11 @@ class MadeCuts {
   [[nodiscard]] const std::vector<Cut>& at(VertexRef v) const {
     static const std::vector<Cut> none;
     const auto it = at_.find(v);
-    return it == at_.end() ? none : it->second;
+    return it == at_.end() ? none : it->second.cuts;
   }
+  [[nodiscard]] bool has_cut_at(VertexRef v) const { return at_.count(v) > 0; }
+  // detail::reflex_wedge() of a minimum v with the made cuts at v (v must have one).
+  [[nodiscard]] const std::optional<detail::Corner>& wedge(VertexRef v) const { return at_.at(v).wedge; }
   // diagonals_cross() with every made cut, on ends taken to the grid once.
   // The cuts are tried from `hint` on, round to it; it is left at the one that crosses.
   [[nodiscard]] bool crossed_by(const GridCut& c, std::size_t& hint) const {
@@ -175,16 +170,40 @@ class MadeCuts {
   [[nodiscard]] const std::vector<Cut>& all() const { return all_; }
 
  private:
+  struct At {
+    std::vector<Cut> cuts;
+    std::optional<detail::Corner> wedge;
+  };
+  const Shape& shape_;
   const Concavities& conc_;
   std::vector<Cut> all_;
   std::vector<GridCut> grid_;
-  std::map<VertexRef, std::vector<Cut>> at_;
+  std::map<VertexRef, At> at_;
   std::map<int, std::set<int>> ends_;
 };
 
-double strength(const Shape& shape, const Concavities& conc, const GridCut& c, const MadeCuts& made) {
-  const double cs = end_concavity(shape, conc, c.from, c.b, made.at(c.from), conc.resolve_ends());
-  const double ct = end_concavity(shape, conc, c.to, c.a, made.at(c.to), conc.resolve_ends());
+// c(v) for the diagonal from v towards w: v's concavity when the diagonal runs
+// strictly through the angle above pi that P's edges and the made cuts at v
+// leave (there is at most one such angle), else 0. With resolve_ends, only
+// when it also splits that angle into two of at most pi (it resolves v), so
+// that a minimum takes one cut, not a fan of slivers along its own boundary.
+double end_concavity(const Concavities& conc, VertexRef v, const IPoint& w, const MadeCuts& made,
+                     bool resolve_ends) {
+  const double c = conc.at(v);
+  if (c == 0) return 0;
+  const bool cut = made.has_cut_at(v);
+  const std::optional<detail::Corner>& wedge = cut ? made.wedge(v) : std::optional<detail::Corner>(conc.corner(v));
+  if (!wedge) return 0;
+  const detail::IVec d = w - wedge->apex;
+  // With no cut made, v is a reflex vertex of P and every diagonal enters its angle.
+  if (cut && !wedge->inside(d)) return 0;
+  if (resolve_ends && !(detail::at_most_pi(wedge->out, d) && detail::at_most_pi(d, wedge->in))) return 0;
+  return c;
+}
+
+double strength(const Concavities& conc, const GridCut& c, const MadeCuts& made) {
+  const double cs = end_concavity(conc, c.from, c.b, made, conc.resolve_ends());
+  const double ct = end_concavity(conc, c.to, c.a, made, conc.resolve_ends());
   return (cs + ct) / conc.length(c.from, c.to);
 }
 
@@ -223,8 +242,8 @@ class BoundarySums {
 // first edge clockwise from the one it came in by. Infinite when the face is
 // no part cut off: the walk comes back along the diagonal the other way (it
 // joins two boundaries) or runs clockwise (round a hole, outside it).
-double side_area(const Shape& shape, const BoundarySums& sums, const Cut& c, VertexRef s, VertexRef t,
-                 const MadeCuts& made) {
+double side_area(const Shape& shape, const Concavities& conc, const BoundarySums& sums, const Cut& c, VertexRef s,
+                 VertexRef t, const MadeCuts& made) {
   const Polygon& p = shape.polygon;
   const std::size_t limit = 2 * made.all().size() + 4;
   auto at = [&](VertexRef v) {
@@ -239,13 +258,13 @@ double side_area(const Shape& shape, const BoundarySums& sums, const Cut& c, Ver
     twice += a.x * b.y - b.x * a.y;
     // Along P's edges from v to the next vertex that ends a cut, then along a cut.
     for (;;) {
-      const detail::Corner corner = detail::corner(shape, v);
-      const IPoint apex = detail::grid_vertex(shape, v);
-      const detail::IVec back = detail::grid_vertex(shape, u) - apex;
+      const detail::Corner corner = conc.any_corner(v);
+      const IPoint& apex = corner.apex;
+      const detail::IVec back = conc.grid(u) - apex;
       VertexRef next{-1, -1};
       detail::IVec best = corner.out;
       auto consider = [&](VertexRef w) {
-        const detail::IVec d = detail::grid_vertex(shape, w) - apex;
+        const detail::IVec d = conc.grid(w) - apex;
         if (corner.before(d, back) && corner.before(best, d)) {
           best = d;
           next = w;
@@ -274,11 +293,11 @@ double side_area(const Shape& shape, const BoundarySums& sums, const Cut& c, Ver
 // Whether the diagonal c leaves two parts of at least min_part_area of P's
 // area with the cuts made. Parts only shrink as cuts are made, so a diagonal
 // that fails once fails for good.
-bool keeps_parts(const Shape& shape, const BoundarySums& sums, const Cut& c, const MadeCuts& made,
-                 double least_area) {
+bool keeps_parts(const Shape& shape, const Concavities& conc, const BoundarySums& sums, const Cut& c,
+                 const MadeCuts& made, double least_area) {
   if (!(least_area > 0)) return true;
-  return side_area(shape, sums, c, c.from, c.to, made) >= least_area &&
-         side_area(shape, sums, c, c.to, c.from, made) >= least_area;
+  return side_area(shape, conc, sums, c, c.from, c.to, made) >= least_area &&
+         side_area(shape, conc, sums, c, c.to, c.from, made) >= least_area;
 }
 
 Cut diagonal(const Concavities& conc, VertexRef s, VertexRef t) {
@@ -307,10 +326,13 @@ void for_each_candidate(const Shape& shape, const Concavities& conc, const PartC
   // The search costs about what hides the vertices v sees, which on some
   // shapes (long spikes) is most of P for every minimum; the walk costs what
   // v sees, after a triangulation of P that costs about as much as the search
-  // looking at 2n edges. So the search goes first, and once it has cost on
-  // average enough per minimum that all of them would cost more than that,
-  // P is triangulated and the rest walk.
+  // looking at kTriangulation * n edges. So the search goes first, and as
+  // soon as it has cost on average enough per minimum that all of them would
+  // cost more than that (checked during each search too), P is triangulated
+  // and the rest walk, the minimum whose search was given up included.
   constexpr double kTriangulation = 2;  // in edges looked at per vertex of P
+  const double triangulation = kTriangulation * static_cast<double>(shape.polygon.vertex_count());
+  const auto minima = static_cast<double>(conc.minima().size());
   std::size_t looked_at = 0, searched = 0;
   bool may_walk = route == Route::Cheaper;
   double deepest = 0;
@@ -321,24 +343,30 @@ void for_each_candidate(const Shape& shape, const Concavities& conc, const PartC
       const double length = conc.length(v, w);
       return length >= o.min_length && (conc.at(v) + conc.at(w)) / length >= o.min_strength;
     };
-    if (may_walk && !walk && searched > 0 &&
-        static_cast<double>(looked_at) / static_cast<double>(searched) * static_cast<double>(conc.minima().size()) >
-            kTriangulation * static_cast<double>(shape.polygon.vertex_count())) {
-      walk = detail::triangulate(shape);
-      may_walk = walk.has_value();  // none for P with two vertices on one grid point
-    }
     // The bound reaches min_strength only within (c(v) + c(w)) D / min_strength
     // of v, and c(w) is at most the deepest minimum's concavity (in grid units;
-    // the walk allows for the rounding).
-    const double reach = (conc.at(v) + deepest) / o.min_strength * shape.diameter * shape.grid.scale;
-    std::vector<VertexRef> seen;
-    if (walk) {
-      seen = detail::visible_vertices(*walk, v, reach, wanted);
-    } else {
-      seen = detail::visible_vertices(shape, proper, v, wanted, &looked_at);
+    // the walk allows for the rounding). No two points of P are farther apart
+    // than D, so a reach beyond it (with room for the rounding) limits nothing
+    // and the walk is given none: it need not measure the edges it crosses.
+    double reach = (conc.at(v) + deepest) / o.min_strength * shape.diameter * shape.grid.scale;
+    if (reach > 1.01 * shape.diameter * shape.grid.scale + 4) reach = INFINITY;
+    std::optional<std::vector<VertexRef>> seen;
+    if (!walk) {
+      // The most this search may cost before the average so far makes all
+      // the minima cost more than the triangulation.
+      const double budget = triangulation * static_cast<double>(searched + 1) / minima - static_cast<double>(looked_at);
+      seen = detail::visible_vertices(shape, proper, v, wanted, looked_at,
+                                      may_walk ? static_cast<std::size_t>(std::max(0.0, budget)) : SIZE_MAX);
       ++searched;
+      if (!seen) {
+        walk = detail::triangulate(shape);
+        may_walk = false;
+        // None for P with two vertices on one grid point: the search then.
+        if (!walk) seen = detail::visible_vertices(shape, proper, v, wanted, looked_at, SIZE_MAX);
+      }
     }
-    for (VertexRef w : seen) f(std::min(v, w), std::max(v, w), (conc.at(v) + conc.at(w)) / conc.length(v, w));
+    if (walk) seen = detail::visible_vertices(*walk, v, reach, wanted);
+    for (VertexRef w : *seen) f(std::min(v, w), std::max(v, w), (conc.at(v) + conc.at(w)) / conc.length(v, w));
   }
 }
 
@@ -360,9 +388,9 @@ double part_cut_strength(const Shape& shape, const FeatureSet& features, VertexR
                          const std::vector<Cut>& made, const PartCutOptions& options) {
   check_options(options);
   const Concavities conc(shape, features, options);
-  MadeCuts m(conc);
+  MadeCuts m(shape, conc);
   for (const Cut& c : made) m.add(c);
-  return strength(shape, conc, GridCut(conc, std::min(s, t), std::max(s, t)), m);
+  return strength(conc, GridCut(conc, std::min(s, t), std::max(s, t)), m);
 }
 
 std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const PartCutOptions& options,
@@ -394,7 +422,7 @@ std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const
   // The made cut that last crossed a candidate from each minimum: the likely
   // one to cross the next (any crossing cut gives the same answer).
   std::vector<std::size_t> last_crossing(conc.minima().size(), 0);
-  MadeCuts made(conc);
+  MadeCuts made(shape, conc);
   while (next < fresh.size() || !rescored.empty()) {
     Entry e;
     if (next < fresh.size() && (rescored.empty() || rescored.top() < fresh[next])) {
@@ -404,17 +432,20 @@ std::vector<Cut> part_cuts(const Shape& shape, const FeatureSet& features, const
       rescored.pop();
     }
     const GridCut g(conc, e.from, e.to);
-    // A made cut stays made, so a crossed candidate is out for good, whatever
-    // its strength: dropped before it is scored.
-    if (made.crossed_by(g, last_crossing[conc.slot(conc.at(e.from) > 0 ? e.from : e.to)])) continue;
-    const double now = strength(shape, conc, g, made);
+    // A candidate too weak now, or crossed by a made cut, is out for good:
+    // strength only falls, and a made cut stays made. The strength goes
+    // first, since it is the cheap test and fails for most candidates (every
+    // one at an end resolved already, whatever it meets): the crossing test
+    // looks at every made cut.
+    const double now = strength(conc, g, made);
     if (!(now >= options.min_strength)) continue;
+    if (made.crossed_by(g, last_crossing[conc.slot(conc.at(e.from) > 0 ? e.from : e.to)])) continue;
     if (now < e.strength) {
       rescored.push({now, e.from, e.to});
       continue;
     }
     Cut c = diagonal(conc, e.from, e.to);
-    if (!keeps_parts(shape, sums, c, made, least_area)) continue;
+    if (!keeps_parts(shape, conc, sums, c, made, least_area)) continue;
     c.score = now;
     made.add(c);
   }
@@ -431,7 +462,7 @@ std::string check_part_cuts(const Shape& shape, const FeatureSet& features, cons
                             const PartCutOptions& options) {
   check_options(options);
   const Concavities conc(shape, features, options);
-  MadeCuts made(conc);
+  MadeCuts made(shape, conc);
   for (const Cut& c : cuts) {
     if (conc.at(c.from) == 0 && conc.at(c.to) == 0)
       return "part cut " + std::to_string(made.all().size()) + " joins two vertices that are no pocket minima";
@@ -443,8 +474,8 @@ std::string check_part_cuts(const Shape& shape, const FeatureSet& features, cons
   for (const Cut& c : candidates(shape, conc, options, Route::Search)) {
     if (std::any_of(cuts.begin(), cuts.end(), [&](const Cut& m) { return same(m, c); })) continue;
     if (made.crossed_by(c)) continue;
-    const double s = strength(shape, conc, GridCut(conc, c.from, c.to), made);
-    if (s >= options.min_strength && keeps_parts(shape, sums, c, made, least_area)) {
+    const double s = strength(conc, GridCut(conc, c.from, c.to), made);
+    if (s >= options.min_strength && keeps_parts(shape, conc, sums, c, made, least_area)) {
       return "part cut left out: the diagonal from vertex " + std::to_string(c.from.boundary) + ":" +
              std::to_string(c.from.index) + " to " + std::to_string(c.to.boundary) + ":" +
              std::to_string(c.to.index) + " crosses no cut and has strength " + std::to_string(s) +
