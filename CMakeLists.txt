@@ -94,7 +94,7 @@ set(ALPHADECOMP_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wno-unused-parameter
 set(ALPHADECOMP_SOURCES
   # errors, limits, normalisation, the integer grid, the minimum enclosing circle (Sec. 3)
   src/geometry/errors.cpp src/geometry/limits.cpp src/geometry/geometry.cpp src/geometry/mec.cpp
-  src/geometry/normalize.cpp src/geometry/sweep.cpp src/geometry/ring_locator.cpp
+  src/geometry/normalize.cpp src/geometry/sweep.cpp src/geometry/ring_locator.cpp src/geometry/edge_index.cpp
   # helpers shared by the readers and writers
   src/io/io_detail.cpp
   # readers of polygon files (.poly, WKT, GeoJSON, shape-structure JSON) and load()
@@ -112,7 +112,7 @@ set(ALPHADECOMP_SOURCES
   src/concavity/features.cpp src/concavity/hierarchy.cpp
   # candidate cuts, early rejection, cut sets and conflicts (Sec. 5.1, 5.2)
   src/cuts/simplify.cpp src/cuts/cdt.cpp src/cuts/proper.cpp src/cuts/visibility.cpp src/cuts/angles.cpp
-  src/cuts/edge_index.cpp src/cuts/reject.cpp src/cuts/cut_sets.cpp src/cuts/repair.cpp
+  src/cuts/reject.cpp src/cuts/cut_sets.cpp src/cuts/repair.cpp
   # selecting the cuts: the knapsack DP (Eqs. 4-5) and the exact 0/1 program (Sec. 5.3)
   src/select/select.cpp src/select/dp.cpp src/select/exact.cpp src/select/glpk.cpp
   # the natural preset's part cuts

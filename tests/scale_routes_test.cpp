@@ -12,7 +12,7 @@
 #include "alphadecomp/cuts.hpp"
 #include "alphadecomp/features.hpp"
 #include "alphadecomp/geometry.hpp"
-#include "cuts/edge_index.hpp"
+#include "geometry/edge_index.hpp"
 #include "cuts/internal.hpp"
 #include "decompose/steiner.hpp"
 #include "geometry/exact.hpp"

@@ -7,7 +7,7 @@
 #include <memory_resource>
 #include <vector>
 
-#include "cuts/edge_index.hpp"
+#include "geometry/edge_index.hpp"
 #include "cuts/internal.hpp"
 
 namespace alphadecomp::detail {

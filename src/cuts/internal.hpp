@@ -16,7 +16,7 @@
 #include "alphadecomp/cuts.hpp"
 #include "alphadecomp/features.hpp"
 #include "alphadecomp/geometry.hpp"
-#include "cuts/edge_index.hpp"
+#include "geometry/edge_index.hpp"
 #include "geometry/exact.hpp"
 
 namespace alphadecomp::detail {

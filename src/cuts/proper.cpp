@@ -1,6 +1,6 @@
 // Which CDT diagonals of P~ are proper diagonals of P. P~ drops pocket
 // vertices, so its diagonals can cross the pockets of P; every candidate is
-// tested exactly against the edges of P near it (cuts/edge_index.hpp).
+// tested exactly against the edges of P near it (geometry/edge_index.hpp).
 #include "alphadecomp/cuts.hpp"
 #include "cuts/internal.hpp"
 

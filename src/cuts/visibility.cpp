@@ -1,5 +1,5 @@
 // The vertices a vertex of P sees: the u for which vu is a proper diagonal.
-// The edges are visited nearest first (cuts/edge_index.hpp); each edge seen
+// The edges are visited nearest first (geometry/edge_index.hpp); each edge seen
 // becomes an occluder in a horizon around v (cuts/horizon.hpp), and a box of
 // edges is skipped when the occluders over its directions all lie between v
 // and the box. So the search costs about what v sees and what hides it; each

@@ -16,7 +16,7 @@
 
 #include "alphadecomp/decompose.hpp"
 #include "alphadecomp/part_cuts.hpp"
-#include "cuts/edge_index.hpp"
+#include "geometry/edge_index.hpp"
 #include "geometry/exact.hpp"
 
 namespace alphadecomp {

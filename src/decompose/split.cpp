@@ -14,7 +14,7 @@
 
 #include "alphadecomp/decompose.hpp"
 #include "alphadecomp/errors.hpp"
-#include "cuts/edge_index.hpp"
+#include "geometry/edge_index.hpp"
 #include "geometry/exact.hpp"
 
 namespace alphadecomp {

@@ -20,7 +20,7 @@
 
 #include "alphadecomp/errors.hpp"
 #include "alphadecomp/geometry.hpp"
-#include "cuts/edge_index.hpp"
+#include "geometry/edge_index.hpp"
 #include "geometry/exact.hpp"
 #include "geometry/sweep.hpp"
 

@@ -1,4 +1,4 @@
-#include "cuts/edge_index.hpp"
+#include "geometry/edge_index.hpp"
 
 #include <algorithm>
 

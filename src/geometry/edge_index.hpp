@@ -1,5 +1,5 @@
 // A bounding-volume tree over the edges of P on its grid, for the exact
-// segment and nearest-edge questions of Section 5 and its fallbacks (is a
+// segment and nearest-edge questions of normalisation, Section 5 and its fallbacks (is a
 // diagonal proper, which edges are nearest a vertex, does a cut meet an edge).
 // Leaves hold runs of consecutive edges of one boundary, whose boxes stay
 // small whatever the shape (a uniform grid fills up with the long edges of a
